@@ -1,0 +1,707 @@
+// JSON scene file -> validated Scene. The format is documented in docs/scene-format.md.
+#include "scene/load_scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <unordered_map>
+
+#include <nlohmann/json.hpp>
+
+#include "scene/json_reader.h"
+#include "scene/scene_error.h"
+
+namespace debrisbox {
+
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+// /time/output_interval when not given (TimeSettings has no meaningful default of its own).
+constexpr double kDefaultOutputInterval = 0.05;  // s
+
+constexpr const char* kNs = "N\u00b7s/m";    // N·s/m
+constexpr const char* kNms = "N\u00b7m\u00b7s";  // N·m·s
+
+std::string json_quote(const std::string& s) {
+  return json(s).dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+std::string show_vec(Vec2d v) { return "[" + format_number(v.x) + ", " + format_number(v.y) + "]"; }
+
+// "[json.exception.parse_error.101] parse error at ..." -> "parse error at ..."
+std::string strip_exception_prefix(const std::string& what) {
+  if (what.rfind("[json.exception.", 0) == 0) {
+    const auto end = what.find("] ");
+    if (end != std::string::npos) return what.substr(end + 2);
+  }
+  return what;
+}
+
+// Line and column (both from 1) of byte offset `pos` in `text`.
+std::pair<std::size_t, std::size_t> line_column(const std::string& text, std::size_t pos) {
+  pos = std::min(pos, text.size());
+  std::size_t line = 1, line_start = 0;
+  for (std::size_t i = 0; i < pos; ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      line_start = i + 1;
+    }
+  }
+  return {line, pos - line_start + 1};
+}
+
+// SAX pass over the text that builds nothing: it rejects duplicate keys (nlohmann's DOM parser
+// silently keeps the last one) and reports syntax errors with their position. Linear time (the
+// DOM parser with a callback would be quadratic in the length of arrays of objects).
+class ValidatingSax : public json::json_sax_t {
+ public:
+  // `base` is the JSON pointer of the text's root in the scene (for an override value).
+  ValidatingSax(const std::string& text, const std::string& file, std::string base = {})
+      : text_(text), file_(file), base_(std::move(base)) {}
+
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(json::number_integer_t) override { return value(); }
+  bool number_unsigned(json::number_unsigned_t) override { return value(); }
+  bool number_float(json::number_float_t, const json::string_t&) override { return value(); }
+  bool string(json::string_t&) override { return value(); }
+  bool binary(json::binary_t&) override { return value(); }
+  bool start_object(std::size_t) override {
+    stack_.push_back(Frame{true, {}, {}, 0});
+    return true;
+  }
+  bool key(json::string_t& k) override {
+    Frame& f = stack_.back();
+    if (!f.keys.insert(k).second) {
+      throw SceneError(file_, path(stack_.size() - 1) + "/" + JsonReader::escape_token(k),
+                       "each key at most once in an object", "a second " + json_quote(k));
+    }
+    f.key = k;
+    return true;
+  }
+  bool end_object() override { return end(); }
+  bool start_array(std::size_t) override {
+    stack_.push_back(Frame{false, {}, {}, 0});
+    return true;
+  }
+  bool end_array() override { return end(); }
+  bool parse_error(std::size_t position, const std::string& last_token, const json::exception& ex) override {
+    std::string found = strip_exception_prefix(ex.what());
+    if (found.find(" line ") == std::string::npos) {
+      // e.g. "number overflow parsing '1e400'": nlohmann gives the position after the token
+      const std::size_t start = position >= last_token.size() ? position - last_token.size() : 0;
+      const auto [line, column] = line_column(text_, start);
+      found += " at line " + std::to_string(line) + ", column " + std::to_string(column);
+    }
+    throw SceneError(file_, "", "valid JSON", found);
+  }
+
+ private:
+  struct Frame {
+    bool is_object = false;
+    std::set<std::string> keys;
+    std::string key;        // current member (objects)
+    std::size_t index = 0;  // current element (arrays)
+  };
+  bool value() {
+    if (!stack_.empty() && !stack_.back().is_object) ++stack_.back().index;
+    return true;
+  }
+  bool end() {
+    stack_.pop_back();
+    return value();
+  }
+  std::string path(std::size_t depth) const {
+    std::string p = base_;
+    for (std::size_t i = 0; i < depth; ++i) {
+      p += "/" + (stack_[i].is_object ? JsonReader::escape_token(stack_[i].key) : std::to_string(stack_[i].index));
+    }
+    return p;
+  }
+  const std::string& text_;
+  const std::string& file_;
+  std::string base_;
+  std::vector<Frame> stack_;
+};
+
+json parse_json(const std::string& text, const std::string& file) {
+  ValidatingSax sax(text, file);
+  json::sax_parse(text, &sax);  // throws SceneError on any problem
+  try {
+    return json::parse(text);
+  } catch (const json::exception& e) {  // not expected after the SAX pass
+    throw SceneError(file, "", "valid JSON", strip_exception_prefix(e.what()));
+  }
+}
+
+// ---- overrides ---------------------------------------------------------------------------------
+
+// Splits a JSON pointer into unescaped reference tokens; nullopt when malformed.
+std::optional<std::vector<std::string>> pointer_tokens(const std::string& pointer) {
+  if (pointer.empty() || pointer[0] != '/') return std::nullopt;
+  std::vector<std::string> tokens;
+  std::string cur;
+  for (std::size_t i = 1; i <= pointer.size(); ++i) {
+    if (i == pointer.size() || pointer[i] == '/') {
+      tokens.push_back(cur);
+      cur.clear();
+    } else if (pointer[i] == '~') {
+      if (i + 1 >= pointer.size() || (pointer[i + 1] != '0' && pointer[i + 1] != '1')) return std::nullopt;
+      cur += pointer[i + 1] == '0' ? '~' : '/';
+      ++i;
+    } else {
+      cur += pointer[i];
+    }
+  }
+  return tokens;
+}
+
+std::optional<std::size_t> array_index(const std::string& token) {
+  if (token.empty() || token.size() > 18) return std::nullopt;
+  if (token.size() > 1 && token[0] == '0') return std::nullopt;
+  for (char c : token) {
+    if (c < '0' || c > '9') return std::nullopt;
+  }
+  return static_cast<std::size_t>(std::stoull(token));
+}
+
+std::string type_phrase(const json& v) {
+  switch (v.type()) {
+    case json::value_t::null:
+      return "null";
+    case json::value_t::boolean:
+      return "a boolean";
+    case json::value_t::string:
+      return "a string";
+    case json::value_t::array:
+      return "an array";
+    case json::value_t::object:
+      return "an object";
+    default:
+      return "a number";
+  }
+}
+
+void apply_override(json& root, const Override& o, const std::string& file) {
+  const auto tokens = pointer_tokens(o.pointer);
+  if (!tokens) throw SceneError("", "--set", "/json/pointer=value", json_quote(o.pointer + "=" + o.value));
+
+  json value;
+  try {
+    value = json::parse(o.value);
+    ValidatingSax sax(o.value, file, o.pointer);  // duplicate keys in an object value
+    json::sax_parse(o.value, &sax);
+  } catch (const json::parse_error&) {
+    value = o.value;  // not JSON: a plain string
+  } catch (const json::out_of_range&) {
+    throw SceneError(file, o.pointer, "a finite number", json_quote(o.value) + " (out of range)");
+  }
+
+  const auto fail = [&](const std::string& prefix, const std::string& why) {
+    throw SceneError(file, o.pointer, "an existing path",
+                     "--set " + o.pointer + ": " + (prefix.empty() ? std::string("/") : prefix) + " " + why);
+  };
+  json* node = &root;
+  std::string prefix;
+  for (std::size_t i = 0; i < tokens->size(); ++i) {
+    const std::string& tok = (*tokens)[i];
+    const bool last = i + 1 == tokens->size();
+    json* next = nullptr;
+    if (node->is_object()) {
+      if (last) {
+        (*node)[tok] = value;
+        return;
+      }
+      auto it = node->find(tok);
+      if (it == node->end()) it = node->emplace(tok, json::object()).first;  // create a missing block
+      next = &*it;
+    } else if (node->is_array()) {
+      const auto idx = array_index(tok);
+      if (!idx || *idx >= node->size()) {
+        fail(prefix, "is an array of " + std::to_string(node->size()) +
+                         (node->size() == 1 ? " element" : " elements") + ", it has no element " + json_quote(tok));
+      }
+      if (last) {
+        (*node)[*idx] = value;
+        return;
+      }
+      next = &(*node)[*idx];
+    } else {
+      fail(prefix, "is " + type_phrase(*node) + " (" + JsonReader::show(*node) + "), not an object or array");
+    }
+    prefix += "/" + JsonReader::escape_token(tok);
+    node = next;
+  }
+}
+
+// ---- overlap of explicit particles ----------------------------------------------------------------
+
+struct OverlapHit {
+  std::size_t k = 0;  // the later disk
+  std::size_t j = 0;  // the earlier disk it overlaps (smallest such index)
+  double overlap = 0.0;
+  double distance = 0.0;
+};
+
+// First disk K (in list order) that overlaps an earlier disk J, with the smallest such J.
+// Hierarchical hash grid: disks with radius in (r0*2^(L-1), r0*2^L] live on level L, whose cells
+// have side 2*r0*2^L and hold each disk in the cell of its centre. Non-overlapping disks occupy a
+// bounded number per cell, so a typical list is checked in O(n) expected time.
+std::optional<OverlapHit> first_overlap(const std::vector<ParticleSpec>& ps) {
+  if (ps.size() < 2) return std::nullopt;
+  double r0 = std::numeric_limits<double>::infinity();
+  for (const auto& p : ps) r0 = std::min(r0, p.radius);
+
+  struct Level {
+    double cell = 0.0;
+    std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> cells;
+    std::vector<std::uint32_t> members;
+  };
+  std::map<int, Level> levels;
+  constexpr double kLimit = 1073741824.0;  // 2^30: cell indices are clamped into int32 range
+  const auto cell_index = [&](double v, double cell) -> std::int64_t {
+    double c = std::floor(v / cell);
+    if (!(c > -kLimit)) c = -kLimit;  // also catches NaN
+    if (c > kLimit) c = kLimit;
+    return static_cast<std::int64_t>(c);
+  };
+  const auto key = [](std::int64_t ix, std::int64_t iy) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(ix)) << 32) |
+           static_cast<std::uint64_t>(static_cast<std::uint32_t>(iy));
+  };
+  const auto level_of = [&](double r) {
+    int level = 0;
+    while (std::ldexp(r0, level) < r && level < 4096) ++level;
+    return level;
+  };
+
+  for (std::size_t k = 0; k < ps.size(); ++k) {
+    const ParticleSpec& pk = ps[k];
+    std::optional<OverlapHit> best;
+    const auto consider = [&](std::uint32_t j) {
+      if (best && j >= best->j) return;
+      const ParticleSpec& pj = ps[j];
+      if (pk.fixed && pj.fixed) return;  // a rough bed of overlapping fixed disks never interacts with itself
+      const double dx = pk.position.x - pj.position.x;
+      const double dy = pk.position.y - pj.position.y;
+      const double sum = pk.radius + pj.radius;
+      const double d = std::sqrt(dx * dx + dy * dy);
+      const double overlap = sum - d;
+      // Exact contact is allowed; a relative 1e-9 absorbs rounding in generated packings.
+      if (overlap > 1e-9 * sum) best = OverlapHit{k, j, overlap, d};
+    };
+    for (auto& [l, level] : levels) {
+      (void)l;
+      const double reach = pk.radius + level.cell / 2;  // every radius on this level <= cell/2
+      const auto ix0 = cell_index(pk.position.x - reach, level.cell);
+      const auto ix1 = cell_index(pk.position.x + reach, level.cell);
+      const auto iy0 = cell_index(pk.position.y - reach, level.cell);
+      const auto iy1 = cell_index(pk.position.y + reach, level.cell);
+      const double ncells = static_cast<double>(ix1 - ix0 + 1) * static_cast<double>(iy1 - iy0 + 1);
+      if (ncells > static_cast<double>(level.members.size())) {
+        for (std::uint32_t j : level.members) consider(j);
+      } else {
+        for (auto ix = ix0; ix <= ix1; ++ix) {
+          for (auto iy = iy0; iy <= iy1; ++iy) {
+            auto it = level.cells.find(key(ix, iy));
+            if (it == level.cells.end()) continue;
+            for (std::uint32_t j : it->second) consider(j);
+          }
+        }
+      }
+    }
+    if (best) return best;
+    const int l = level_of(pk.radius);
+    Level& level = levels[l];
+    level.cell = 2.0 * std::ldexp(r0, l);
+    const auto idx = static_cast<std::uint32_t>(k);
+    level.cells[key(cell_index(pk.position.x, level.cell), cell_index(pk.position.y, level.cell))].push_back(idx);
+    level.members.push_back(idx);
+  }
+  return std::nullopt;
+}
+
+// ---- blocks ------------------------------------------------------------------------------------
+
+// One interaction class block (particle_particle or particle_wall) of `contact`.
+JsonReader class_object(const JsonReader& contact, std::string_view key) {
+  return contact.object(key, {"kn", "ks", "mu", "eta_n", "eta_s", "restitution"},
+                        "an interaction class {\"kn\", \"ks\", \"mu\", and \"eta_n\" + \"eta_s\" or \"restitution\"}");
+}
+constexpr const char* kClassWhat = "an interaction class {\"kn\", \"ks\", \"mu\", ...}";
+
+InteractionClass read_class(const JsonReader& c) {
+  InteractionClass ic;
+  ic.kn = c.number("kn", NumberRule::positive(), "N/m");
+  ic.ks = c.number("ks", NumberRule::non_negative(), "N/m");
+  ic.mu = c.number("mu", NumberRule::non_negative());
+  const bool coefficients = c.has("eta_n") || c.has("eta_s");
+  const bool restitution = c.has("restitution");
+  const std::string choose = std::string("exactly one damping model: either \"eta_n\" and \"eta_s\" (dashpot coefficients, ") +
+                             kNs + ") or \"restitution\" (in (0, 1])";
+  if (coefficients && restitution) {
+    c.fail(choose + "; remove one of them", "both \"eta_n\"/\"eta_s\" and \"restitution\"");
+  }
+  if (!coefficients && !restitution) c.fail(choose, "neither");
+  if (restitution) {
+    ic.damping = InteractionClass::Damping::restitution;
+    ic.restitution = c.number("restitution", NumberRule::interval(0.0, true, 1.0, false));
+  } else {
+    ic.damping = InteractionClass::Damping::coefficients;
+    ic.eta_n = c.number("eta_n", NumberRule::non_negative(), kNs);
+    ic.eta_s = c.number("eta_s", NumberRule::non_negative(), kNs);
+  }
+  return ic;
+}
+
+json class_json(const InteractionClass& ic) {
+  json j = {{"kn", ic.kn}, {"ks", ic.ks}, {"mu", ic.mu}};
+  if (ic.damping == InteractionClass::Damping::restitution) {
+    j["restitution"] = ic.restitution;
+  } else {
+    j["eta_n"] = ic.eta_n;
+    j["eta_s"] = ic.eta_s;
+  }
+  return j;
+}
+
+ParticleSpec read_particle(JsonReader& e) {
+  e.expect_object({"position", "radius", "velocity", "angular_velocity", "fixed"},
+                  "a particle {\"position\": [x, y], \"radius\": r, ...}");
+  ParticleSpec p;
+  p.position = e.vec2("position", "m");
+  p.radius = e.number("radius", NumberRule::positive(), "m");
+  p.velocity = e.vec2_or("velocity", {0.0, 0.0}, "m/s");
+  p.angular_velocity = e.number_or("angular_velocity", 0.0, NumberRule::any(), "rad/s");
+  p.fixed = e.boolean_or("fixed", false);
+  return p;
+}
+
+LogNormalGenerator read_generator(const JsonReader& g) {
+  LogNormalGenerator gen;
+  const JsonReader region = g.object("region", {"min", "max"}, "a region {\"min\": [x, y], \"max\": [x, y]}");
+  gen.region_min = region.vec2("min", "m");
+  gen.region_max = region.vec2("max", "m");
+  if (!(gen.region_max.x > gen.region_min.x && gen.region_max.y > gen.region_min.y)) {
+    region.child("max").fail("a point [x, y] greater than region.min = " + show_vec(gen.region_min) +
+                             " in both components, so that the region is not empty (m)");
+  }
+  gen.count = static_cast<int>(g.integer("count", IntRule::int_at_least(0)));
+  gen.min_radius = g.number("min_radius", NumberRule::positive(), "m");
+  gen.max_radius = g.number("max_radius", NumberRule::at_least(gen.min_radius, "min_radius"), "m");
+  gen.median_radius = g.number(
+      "median_radius", NumberRule::interval(gen.min_radius, false, gen.max_radius, false, "min_radius", "max_radius"),
+      "m");
+  gen.sigma = g.number("sigma", NumberRule::non_negative(), "standard deviation of ln r");
+  gen.seed = g.uint64_or("seed", LogNormalGenerator{}.seed);
+  gen.velocity = g.vec2_or("velocity", {0.0, 0.0}, "m/s");
+  if (g.has("boulders")) {
+    const JsonReader b = g.object("boulders", {"count", "radius"}, "boulders {\"count\": n, \"radius\": r}");
+    gen.boulder_count = static_cast<int>(b.integer("count", IntRule::int_at_least(0)));
+    gen.boulder_radius = b.number("radius", NumberRule::positive(), "m");
+  }
+  return gen;
+}
+
+Wall read_wall(JsonReader& w) {
+  w.expect_object({"name", "points", "closed", "record_forces", "element_length"},
+                  "a wall {\"name\": ..., \"points\": [[x, y], ...], ...}");
+  Wall wall;
+  wall.name = w.string("name", true);
+  wall.closed = w.boolean_or("closed", false);
+  const auto points = wall.closed ? w.array("points", 3, "an array of at least 3 points [x, y] (closed wall)")
+                                  : w.array("points", 2, "an array of at least 2 points [x, y]");
+  for (const JsonReader& p : points) wall.points.push_back(p.as_vec2("m"));
+  for (std::size_t i = 1; i < wall.points.size(); ++i) {
+    const Vec2d a = wall.points[i - 1], b = wall.points[i];
+    if (a.x == b.x && a.y == b.y) {
+      points[i].fail("a point different from the previous one (a wall edge must have non-zero length)",
+                     JsonReader::show(points[i].value()) + " (same as point " + std::to_string(i - 1) + ")");
+    }
+  }
+  if (wall.closed) {
+    const Vec2d a = wall.points.front(), b = wall.points.back();
+    if (a.x == b.x && a.y == b.y) {
+      points.back().fail(
+          "a last point different from the first one (a closed wall joins them itself; the closing edge must "
+          "have non-zero length)",
+          JsonReader::show(points.back().value()) + " (same as point 0)");
+    }
+  }
+  wall.record_forces = w.boolean_or("record_forces", false);
+  wall.element_length = w.number_or("element_length", Wall{}.element_length, NumberRule::positive(), "m");
+  return wall;
+}
+
+Water read_water(const JsonReader& w) {
+  Water water;
+  water.density = w.number("density", NumberRule::positive(), "kg/m^3");
+  auto classes = w.array("drag_coefficients", 1,
+                         "a non-empty array of drag classes {\"below_radius\": r, \"cd\": c}, the last one "
+                         "without \"below_radius\"");
+  double prev = 0.0;
+  for (std::size_t i = 0; i < classes.size(); ++i) {
+    JsonReader& e = classes[i];
+    e.expect_object({"below_radius", "cd"}, "a drag class {\"below_radius\": r, \"cd\": c}");
+    DragClass dc;
+    const bool last = i + 1 == classes.size();
+    if (last) {
+      if (e.has("below_radius")) {
+        e.child("below_radius")
+            .fail("no \"below_radius\" in the last drag class (it is the unbounded class for all larger radii)");
+      }
+      dc.below_radius = std::numeric_limits<double>::infinity();
+    } else {
+      const NumberRule rule = i == 0 ? NumberRule::positive() : NumberRule::greater_than(prev, "the previous below_radius");
+      if (!e.has("below_radius")) {
+        e.fail_missing("below_radius", rule.describe("m") +
+                                           "; every drag class except the last needs \"below_radius\"");
+      }
+      dc.below_radius = e.number("below_radius", rule, "m");
+      prev = dc.below_radius;
+    }
+    dc.cd = e.number("cd", NumberRule::non_negative());
+    water.drag.push_back(dc);
+  }
+  water.gap = w.number_or("gap", 0.0, NumberRule::non_negative(), "m");
+  return water;
+}
+
+Scene build_scene(const json& root, const std::string& file) {
+  Scene s;
+  s.file = file;
+  json effective = json::object();
+  JsonReader r(root, file, "", &effective);
+  r.expect_object({"name", "description", "gravity", "material", "particles", "geometry", "contact", "water",
+                   "damping", "time", "start", "domain", "watchdog", "output"},
+                  "a JSON object at the top level");
+
+  // Defaults come from the plain structs of scene.h, so that the two can never disagree.
+  const Scene defaults;
+  s.name = r.string_or("name", fs::path(file).stem().string(), true);
+  s.description = r.string_or("description", "");
+  s.gravity = r.vec2_or("gravity", defaults.gravity, "m/s^2");
+  {
+    const JsonReader m = r.object_or_empty("material", {"density"});
+    s.density = m.number_or("density", defaults.density, NumberRule::positive(), "kg/m^3");
+  }
+
+  // particles: required, except in a scene that continues another one (`start`), whose disks come
+  // from that scene's state; there they would be ignored, so they are refused.
+  if (r.has("particles") && r.has("start")) {
+    r.object("particles", {"list", "generator"}, "an object").fail(
+        "no particles block in a scene with /start (its disks come from the scene it starts from)",
+        "a particles block");
+  }
+  if (!r.has("start")) {
+    const JsonReader p = r.object("particles", {"list", "generator"},
+                                  "an object with \"list\" and/or \"generator\"");
+    if (!p.has("list") && !p.has("generator")) {
+      p.fail("at least one of \"list\" (explicit disks) or \"generator\" (log-normal radii)");
+    }
+    for (JsonReader& e : p.array_or_empty("list")) s.particles.list.push_back(read_particle(e));
+    if (p.has("generator")) {
+      const JsonReader g = p.object("generator",
+                                    {"region", "count", "median_radius", "sigma", "min_radius", "max_radius", "seed",
+                                     "velocity", "boulders"},
+                                    "a generator {\"region\", \"count\", \"median_radius\", \"sigma\", ...}");
+      s.particles.generator = read_generator(g);
+    }
+    const std::int64_t total = static_cast<std::int64_t>(s.particles.list.size()) +
+                               (s.particles.generator ? static_cast<std::int64_t>(s.particles.generator->count) +
+                                                            s.particles.generator->boulder_count
+                                                      : 0);
+    if (total < 1) {
+      p.fail("at least 1 particle in total (list entries + generator count + boulder count)", "0 particles");
+    }
+  }
+
+  // geometry
+  {
+    const JsonReader g = r.object_or_empty("geometry", {"walls"});
+    std::map<std::string, std::size_t> names;
+    auto walls = g.array_or_empty("walls");
+    for (std::size_t i = 0; i < walls.size(); ++i) {
+      Wall wall = read_wall(walls[i]);
+      const auto [it, inserted] = names.emplace(wall.name, i);
+      if (!inserted) {
+        walls[i].child("name").fail("a wall name not used by another wall",
+                                    json_quote(wall.name) + " (already the name of /geometry/walls/" +
+                                        std::to_string(it->second) + ")");
+      }
+      s.walls.push_back(std::move(wall));
+    }
+  }
+
+  // contact
+  {
+    const JsonReader c = r.object("contact", {"particle_particle", "particle_wall"},
+                                  "an object {\"particle_particle\": ..., \"particle_wall\": ...}");
+    s.particle_particle = read_class(class_object(c, "particle_particle"));
+    if (c.has("particle_wall")) {
+      s.particle_wall = read_class(class_object(c, "particle_wall"));
+    } else if (!s.walls.empty()) {
+      c.fail_missing("particle_wall", std::string(kClassWhat) + " (required because the scene has walls)");
+    } else {
+      s.particle_wall = s.particle_particle;
+      c.set_output("particle_wall", class_json(s.particle_wall));
+    }
+  }
+
+  if (r.has("water")) {
+    s.water = read_water(r.object("water", {"density", "drag_coefficients", "gap"},
+                                  "an object {\"density\", \"drag_coefficients\", \"gap\"}"));
+  }
+
+  if (r.has("damping")) {
+    const JsonReader d = r.object("damping", {"translational", "rotational"});
+    GlobalDamping gd;
+    gd.translational = d.number_or("translational", 0.0, NumberRule::non_negative(), kNs);
+    gd.rotational = d.number_or("rotational", 0.0, NumberRule::non_negative(), kNms);
+    s.damping = gd;
+  }
+
+  {
+    const JsonReader t = r.object("time", {"dt", "end", "output_interval", "allow_unstable_dt"},
+                                  "an object {\"dt\", \"end\", \"output_interval\", \"allow_unstable_dt\"}");
+    s.time.dt = t.number("dt", NumberRule::positive(), "s");
+    s.time.end = t.number("end", NumberRule::positive(), "s");
+    s.time.output_interval = t.number_or("output_interval", kDefaultOutputInterval, NumberRule::positive(), "s");
+    s.time.allow_unstable_dt = t.boolean_or("allow_unstable_dt", false);
+  }
+
+  if (r.has("start")) {
+    const JsonReader st = r.object("start", {"from", "at"}, "an object {\"from\": \"scene.json\", \"at\": t}");
+    StartFrom sf;
+    sf.from = st.string("from", true);
+    sf.at = st.number("at", NumberRule::non_negative(), "s");
+    sf.path = (fs::path(file).parent_path() / fs::path(sf.from)).lexically_normal().string();
+    std::error_code ec;
+    if (!fs::is_regular_file(sf.path, ec)) {
+      st.child("from").fail("an existing scene file (resolved against the directory of this scene file)",
+                            json_quote(sf.from) + " -> " + json_quote(sf.path) + " does not exist");
+    }
+    s.start = sf;
+  }
+
+  if (r.has("domain")) {
+    const JsonReader d = r.object("domain", {"min", "max"}, "an object {\"min\": [x, y], \"max\": [x, y]}");
+    Domain dom;
+    dom.min = d.vec2("min", "m");
+    dom.max = d.vec2("max", "m");
+    if (!(dom.max.x > dom.min.x && dom.max.y > dom.min.y)) {
+      d.child("max").fail("a point [x, y] greater than domain.min = " + show_vec(dom.min) +
+                          " in both components (m)");
+    }
+    s.domain = dom;
+  }
+
+  {
+    const JsonReader w = r.object_or_empty("watchdog", {"max_overlap_ratio", "energy_tolerance", "check_every"});
+    const WatchdogSettings& d = defaults.watchdog;
+    s.watchdog.max_overlap_ratio = w.number_or("max_overlap_ratio", d.max_overlap_ratio,
+                                               NumberRule::interval(0.0, true, 1.0, false), "overlap / smaller radius");
+    s.watchdog.energy_tolerance = w.number_or("energy_tolerance", d.energy_tolerance, NumberRule::positive());
+    s.watchdog.check_every = static_cast<int>(w.integer_or("check_every", d.check_every, IntRule::int_at_least(1)));
+  }
+
+  std::vector<std::string> checkpoint_paths;
+  {
+    const JsonReader o = r.object_or_empty("output", {"series", "checkpoints", "front_direction"});
+    s.output.series = o.boolean_or("series", defaults.output.series);
+    double prev = 0.0;
+    bool first = true;
+    for (const JsonReader& c : o.array_or_empty("checkpoints")) {
+      const double t = c.as_number(first ? NumberRule::positive() : NumberRule::greater_than(prev, "the previous checkpoint"), "s");
+      s.output.checkpoints.push_back(t);
+      checkpoint_paths.push_back(c.path());
+      prev = t;
+      first = false;
+    }
+    const Vec2d d = o.vec2_or("front_direction", defaults.output.front_direction);
+    if (d.x == 0.0 && d.y == 0.0) o.child("front_direction").fail("a non-zero vector [x, y]");
+    const double scale = std::max(std::abs(d.x), std::abs(d.y));  // avoids overflow in the norm
+    const double nx = d.x / scale, ny = d.y / scale;
+    const double len = std::sqrt(nx * nx + ny * ny);
+    s.output.front_direction = Vec2d{nx / len, ny / len};
+  }
+
+  // ---- cross-field rules ----
+  if (s.time.output_interval < s.time.dt) {
+    const std::string expected = "a number >= time.dt = " + format_number(s.time.dt) + " (s)";
+    const bool given = root.at("time").contains("output_interval");
+    throw SceneError(file, "/time/output_interval", expected,
+                     given ? JsonReader::show(root.at("time").at("output_interval"))
+                           : "nothing (the default " + format_number(kDefaultOutputInterval) + " is less than time.dt)");
+  }
+  if (s.start && !(s.start->at < s.time.end)) {
+    throw SceneError(file, "/start/at", "a number >= 0 and < time.end = " + format_number(s.time.end) + " (s)",
+                     JsonReader::show(root.at("start").at("at")));
+  }
+  for (std::size_t i = 0; i < s.output.checkpoints.size(); ++i) {
+    if (s.output.checkpoints[i] > s.time.end) {
+      throw SceneError(file, checkpoint_paths[i], "a number > 0 and <= time.end = " + format_number(s.time.end) + " (s)",
+                       JsonReader::show(root.at("output").at("checkpoints").at(i)));
+    }
+  }
+  if (auto hit = first_overlap(s.particles.list)) {
+    const ParticleSpec& a = s.particles.list[hit->k];
+    const ParticleSpec& b = s.particles.list[hit->j];
+    throw SceneError(file, "/particles/list/" + std::to_string(hit->k),
+                     "a disk that does not overlap any other listed disk",
+                     "overlap with /particles/list/" + std::to_string(hit->j) + " by " + format_number(hit->overlap) +
+                         " m (centre distance " + format_number(hit->distance) + " m, radii " +
+                         format_number(a.radius) + " + " + format_number(b.radius) + " m)");
+  }
+
+  s.canonical_json = effective.dump(-1, ' ', false, json::error_handler_t::replace);
+  return s;
+}
+
+}  // namespace
+
+Override parse_override(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0 || text[0] != '/') {
+    throw SceneError("", "--set", "/json/pointer=value", json_quote(text));
+  }
+  Override o{text.substr(0, eq), text.substr(eq + 1)};
+  if (!pointer_tokens(o.pointer)) {
+    throw SceneError("", "--set", "/json/pointer=value (in the pointer, \"~\" must be followed by 0 or 1)",
+                     json_quote(text));
+  }
+  return o;
+}
+
+Scene load_scene_text(const std::string& json_text, const std::string& file, const std::vector<Override>& overrides) {
+  json root = parse_json(json_text, file);
+  if (!root.is_object()) {
+    throw SceneError(file, "", "a JSON object {...} at the top level", JsonReader::show(root));
+  }
+  for (const Override& o : overrides) apply_override(root, o, file);
+  return build_scene(root, file);
+}
+
+Scene load_scene(const std::string& file, const std::vector<Override>& overrides) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(file, ec);
+  if (!fs::exists(st)) throw SceneError(file, "", "a readable JSON scene file", "no such file");
+  if (fs::is_directory(st)) throw SceneError(file, "", "a readable JSON scene file", "a directory");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw SceneError(file, "", "a readable JSON scene file", "a file that cannot be opened");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw SceneError(file, "", "a readable JSON scene file", "a read error");
+  return load_scene_text(text.str(), file, overrides);
+}
+
+}  // namespace debrisbox

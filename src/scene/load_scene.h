@@ -1,0 +1,29 @@
+// JSON scene file -> validated Scene.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "scene/scene.h"
+
+namespace debrisbox {
+
+// One `--set /json/pointer=value` override. The value is parsed as JSON when it parses
+// (numbers, true/false, arrays, objects, quoted strings) and taken as a plain string otherwise.
+struct Override {
+  std::string pointer;  // e.g. "/contact/particle_particle/mu"
+  std::string value;    // e.g. "0.3"
+};
+
+// Parses "pointer=value"; throws SceneError (file "", path "--set") when malformed.
+Override parse_override(const std::string& text);
+
+// Reads, applies the overrides in order, validates every field and fills defaults.
+// Throws SceneError on any problem; never returns a partly valid scene.
+Scene load_scene(const std::string& file, const std::vector<Override>& overrides = {});
+
+// Same, from JSON text (the `file` name is used in messages and to resolve start.from).
+Scene load_scene_text(const std::string& json_text, const std::string& file,
+                      const std::vector<Override>& overrides = {});
+
+}  // namespace debrisbox

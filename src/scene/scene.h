@@ -1,0 +1,142 @@
+// A validated scene: plain data, SI units, no Box2D and no JSON types.
+// load_scene() (load_scene.h) builds it from a file; every field here has been range-checked.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace debrisbox {
+
+struct Vec2d {
+  double x = 0.0;
+  double y = 0.0;
+};
+
+// One disk given explicitly (scene `particles.list[k]`).
+struct ParticleSpec {
+  Vec2d position;          // m
+  double radius = 0.0;     // m
+  Vec2d velocity;          // m/s
+  double angular_velocity = 0.0;  // rad/s, counter-clockwise positive
+  bool fixed = false;      // immobile disk (e.g. a rough bed built of disks)
+};
+
+// Seeded log-normal radii, ln r ~ N(ln median, sigma^2), redrawn outside [min_radius, max_radius],
+// plus `boulder_count` disks of `boulder_radius`, placed without overlap inside the region.
+struct LogNormalGenerator {
+  Vec2d region_min;        // m
+  Vec2d region_max;        // m
+  int count = 0;           // log-normal disks (boulders not included)
+  double median_radius = 0.0;  // m
+  double sigma = 0.0;      // standard deviation of ln r (dimensionless)
+  double min_radius = 0.0;     // m
+  double max_radius = 0.0;     // m
+  std::uint64_t seed = 1;
+  int boulder_count = 0;
+  double boulder_radius = 0.0;  // m
+  Vec2d velocity;          // m/s, given to every generated disk
+};
+
+struct ParticleSource {
+  std::vector<ParticleSpec> list;             // ids 0 .. list.size()-1, in file order
+  std::optional<LogNormalGenerator> generator;  // ids after the list
+};
+
+// A named polyline of wall elements. Each polyline edge is split into equal elements no longer
+// than `element_length`; every element is one wall segment of the simulation.
+struct Wall {
+  std::string name;
+  std::vector<Vec2d> points;   // at least 2
+  bool closed = false;         // join the last point back to the first
+  bool record_forces = false;  // keep the force on every element (wall probe)
+  double element_length = 1.0; // m
+};
+
+// One interaction class (particle-particle or particle-wall).
+// Damping is given either as dashpot coefficients or as a restitution coefficient; never both.
+struct InteractionClass {
+  enum class Damping { coefficients, restitution };
+  double kn = 0.0;    // N/m (per metre of depth)
+  double ks = 0.0;    // N/m
+  double mu = 0.0;    // Coulomb friction coefficient
+  Damping damping = Damping::coefficients;
+  double eta_n = 0.0;  // N·s/m, when damping == coefficients
+  double eta_s = 0.0;  // N·s/m, when damping == coefficients
+  double restitution = 0.0;  // (0, 1], when damping == restitution
+};
+
+// Drag coefficient for radii below `below_radius` (the last class has below_radius = +inf).
+struct DragClass {
+  double below_radius = 0.0;  // m
+  double cd = 0.0;
+};
+
+// Water between the grains (paper eqs. 3-4). Absent block = no drag computed at all.
+struct Water {
+  double density = 0.0;           // kg/m^3 (rho_w)
+  std::vector<DragClass> drag;    // sorted by below_radius, last one unbounded
+  double gap = 0.0;               // m, film thickness across which drag still acts (0 = contact only)
+};
+
+// Global damping (paper eqs. 1-2): F = -translational * v, M = -rotational * omega.
+struct GlobalDamping {
+  double translational = 0.0;  // N·s/m
+  double rotational = 0.0;     // N·m·s
+};
+
+struct TimeSettings {
+  double dt = 0.0;               // s
+  double end = 0.0;              // s, simulated time at which the run stops
+  double output_interval = 0.0;  // s, one series row (and watchdog snapshot) per interval
+  bool allow_unstable_dt = false;  // skip the critical-step refusal (for testing the watchdog only)
+};
+
+// Continue another scene's state at time `at`, with this scene's own geometry and model.
+struct StartFrom {
+  std::string from;   // path as written in the scene
+  std::string path;   // resolved against the directory of this scene file
+  double at = 0.0;    // s
+};
+
+struct Domain {
+  Vec2d min;  // m; particles whose centre leaves [min, max] are removed and counted
+  Vec2d max;
+};
+
+struct WatchdogSettings {
+  double max_overlap_ratio = 0.8;  // overlap / smaller radius that stops the run (see watchdog.h)
+  double energy_tolerance = 0.05;  // allowed rise of total mechanical energy, fraction of its scale
+  int check_every = 50;            // steps between checks
+};
+
+struct OutputSettings {
+  bool series = true;                  // series.csv
+  std::vector<double> checkpoints;     // s, simulated times at which a checkpoint is written
+  Vec2d front_direction{1.0, 0.0};     // unit vector; front = max over particles of x·d
+};
+
+struct Scene {
+  std::string file;         // path of the scene file as given
+  std::string name;         // default: file stem
+  std::string description;
+  Vec2d gravity{0.0, -9.81};  // m/s^2
+  double density = 2500.0;    // kg/m^3 (rho_s), disks of unit thickness
+  ParticleSource particles;
+  std::vector<Wall> walls;
+  InteractionClass particle_particle;
+  InteractionClass particle_wall;
+  std::optional<Water> water;
+  std::optional<GlobalDamping> damping;
+  TimeSettings time;
+  std::optional<StartFrom> start;
+  std::optional<Domain> domain;   // absent: bounding box of walls and particles, widened (see README)
+  WatchdogSettings watchdog;
+  OutputSettings output;
+  // The effective scene (file + overrides + defaults) as canonical JSON text: what summary.json
+  // embeds and what the scene hash is computed from.
+  std::string canonical_json;
+};
+
+}  // namespace debrisbox
