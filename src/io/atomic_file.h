@@ -1,0 +1,20 @@
+// Whole-file reads and crash-safe whole-file writes (POSIX).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace debrisbox {
+
+// Replaces `path` with `contents` so that a reader (or a crash) sees either the old file or the
+// complete new one, never a partial write: the data goes to `.<filename>.tmp.<pid>` in the same
+// directory, is fsynced, then renamed over the target. Missing parent directories are created.
+// On failure the temp file is removed, the old file is left as it was, and std::runtime_error is
+// thrown naming the path and the system error.
+void write_file_atomically(const std::filesystem::path& path, std::string_view contents);
+
+// The whole file as bytes. Throws std::runtime_error naming the path when it cannot be read.
+std::string read_file(const std::filesystem::path& path);
+
+}  // namespace debrisbox

@@ -1,0 +1,161 @@
+#include "io/checkpoint.h"
+
+#include <stdexcept>
+
+#include "io/atomic_file.h"
+#include "io/binary_stream.h"
+#include "version.h"
+
+namespace debrisbox {
+
+namespace {
+constexpr std::string_view kMagic = "debrisbox-checkpoint";
+constexpr std::uint32_t kFormat = 1;
+}  // namespace
+
+Checkpoint make_checkpoint(const Simulation& sim, const std::string& scene_name, const std::string& scene_hash,
+                           const WatchdogMemory& watchdog, const std::vector<std::string>& series_lines) {
+  Checkpoint c;
+  c.program_version = kVersion;
+  c.scene_name = scene_name;
+  c.scene_hash = scene_hash;
+  c.dt = sim.terms().dt;
+  c.time_origin = sim.time_origin();
+  c.steps = sim.steps();
+  c.removed = sim.removed();
+  c.segment_count = sim.segments().size();
+  const ParticleState& s = sim.state();
+  c.x = s.x;
+  c.y = s.y;
+  c.vx = s.vx;
+  c.vy = s.vy;
+  c.angle = s.angle;
+  c.omega = s.omega;
+  c.radius = s.radius;
+  c.fixed = s.fixed;
+  c.alive = s.alive;
+  c.pairs = sim.pair_history();
+  c.walls = sim.wall_history();
+  c.watchdog = watchdog;
+  c.series_lines = series_lines;
+  return c;
+}
+
+ParticleState checkpoint_state(const Checkpoint& c, double density) {
+  ParticleState s;
+  s.resize(c.x.size());
+  s.x = c.x;
+  s.y = c.y;
+  s.vx = c.vx;
+  s.vy = c.vy;
+  s.angle = c.angle;
+  s.omega = c.omega;
+  s.radius = c.radius;
+  s.fixed = c.fixed;
+  s.alive = c.alive;
+  for (std::size_t i = 0; i < s.size(); ++i) s.set_mass_properties(i, density);
+  return s;
+}
+
+std::string encode_checkpoint(const Checkpoint& c) {
+  BinaryWriter w;
+  w.str(kMagic);
+  w.u32(kFormat);
+  w.str(c.program_version);
+  w.str(c.scene_name);
+  w.str(c.scene_hash);
+  w.f64(c.dt);
+  w.f64(c.time_origin);
+  w.u64(static_cast<std::uint64_t>(c.steps));
+  w.u64(static_cast<std::uint64_t>(c.removed));
+  w.u64(c.segment_count);
+  for (const auto* v : {&c.x, &c.y, &c.vx, &c.vy, &c.angle, &c.omega, &c.radius}) w.vec(*v);
+  w.vec(c.fixed);
+  w.vec(c.alive);
+  w.u64(c.pairs.size());
+  for (const PairHistory& p : c.pairs) {
+    w.i32(p.i);
+    w.i32(p.j);
+    w.f64(p.shear);
+  }
+  w.u64(c.walls.size());
+  for (const WallHistory& h : c.walls) {
+    w.i32(h.i);
+    w.i32(h.seg);
+    w.f64(h.shear);
+  }
+  w.u8(c.watchdog.started ? 1 : 0);
+  w.f64(c.watchdog.energy_min);
+  w.f64(c.watchdog.kinetic_peak);
+  w.u64(c.series_lines.size());
+  for (const std::string& l : c.series_lines) w.str(l);
+  return w.bytes();
+}
+
+Checkpoint decode_checkpoint(const std::string& bytes, const std::string& source) {
+  BinaryReader r(bytes, source);
+  if (r.str() != kMagic) throw std::runtime_error(source + ": not a debrisbox checkpoint");
+  const std::uint32_t format = r.u32();
+  if (format != kFormat) {
+    throw std::runtime_error(source + ": checkpoint format " + std::to_string(format) + ", this program reads " +
+                             std::to_string(kFormat));
+  }
+  Checkpoint c;
+  c.program_version = r.str();
+  c.scene_name = r.str();
+  c.scene_hash = r.str();
+  c.dt = r.f64();
+  c.time_origin = r.f64();
+  c.steps = static_cast<std::int64_t>(r.u64());
+  c.removed = static_cast<std::int64_t>(r.u64());
+  c.segment_count = r.u64();
+  for (auto* v : {&c.x, &c.y, &c.vx, &c.vy, &c.angle, &c.omega, &c.radius}) *v = r.vec<double>();
+  c.fixed = r.vec<std::uint8_t>();
+  c.alive = r.vec<std::uint8_t>();
+  const std::size_t n = c.x.size();
+  for (const auto* v : {&c.y, &c.vx, &c.vy, &c.angle, &c.omega, &c.radius}) {
+    if (v->size() != n) throw std::runtime_error(source + ": inconsistent particle arrays");
+  }
+  if (c.fixed.size() != n || c.alive.size() != n) throw std::runtime_error(source + ": inconsistent particle arrays");
+  const auto check_id = [&](std::int32_t id, std::uint64_t bound) {
+    if (id < 0 || static_cast<std::uint64_t>(id) >= bound) throw std::runtime_error(source + ": contact names a missing id");
+  };
+  const auto count = [&](std::size_t record_bytes) {
+    const std::uint64_t k = r.u64();
+    if (k > r.remaining() / record_bytes) throw std::runtime_error(source + ": truncated or corrupt contact list");
+    return static_cast<std::size_t>(k);
+  };
+  c.pairs.resize(count(16));
+  for (PairHistory& p : c.pairs) {
+    p.i = r.i32();
+    p.j = r.i32();
+    p.shear = r.f64();
+    check_id(p.i, n);
+    check_id(p.j, n);
+  }
+  c.walls.resize(count(16));
+  for (WallHistory& h : c.walls) {
+    h.i = r.i32();
+    h.seg = r.i32();
+    h.shear = r.f64();
+    check_id(h.i, n);
+    check_id(h.seg, c.segment_count);
+  }
+  c.watchdog.started = r.u8() != 0;
+  c.watchdog.energy_min = r.f64();
+  c.watchdog.kinetic_peak = r.f64();
+  c.series_lines.resize(count(8));
+  for (std::string& l : c.series_lines) l = r.str();
+  if (!r.at_end()) throw std::runtime_error(source + ": trailing bytes after the checkpoint");
+  return c;
+}
+
+void write_checkpoint(const std::filesystem::path& path, const Checkpoint& c) {
+  write_file_atomically(path, encode_checkpoint(c));
+}
+
+Checkpoint read_checkpoint(const std::filesystem::path& path) {
+  return decode_checkpoint(read_file(path), path.string());
+}
+
+}  // namespace debrisbox

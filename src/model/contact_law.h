@@ -1,0 +1,78 @@
+// The paper's contact law (Table 1, Fig. 1) as pure functions over plain numbers.
+// No Box2D, no JSON: the same law serves particle-particle and particle-wall contacts;
+// only the geometry that produces (overlap, vn, vs) differs.
+//
+// Sign conventions (DESIGN §2): n points from particle i to its partner j, t = (-n.y, n.x).
+// vn, vs are the velocity of j's contact point relative to i's along n and t (vn < 0: approaching).
+// The returned fn is the repulsive normal force (>= 0, pushes j along +n and i along -n);
+// fs is the tangential force on j along +t (i gets -fs along t). Both particles receive the torque
+// -fs * lever, with lever = r - overlap/2 (the contact point is the middle of the overlap).
+#pragma once
+
+#include <cmath>
+
+namespace debrisbox {
+
+// Coefficients of one contact, fixed for its lifetime (restitution is converted to dashpots at load
+// or at contact creation, where the effective mass is known).
+struct SpringDashpotCoulomb {
+  double kn = 0.0;     // N/m
+  double ks = 0.0;     // N/m
+  double mu = 0.0;     // Coulomb friction coefficient
+  double eta_n = 0.0;  // N·s/m
+  double eta_s = 0.0;  // N·s/m
+};
+
+struct ContactForce {
+  double fn = 0.0;      // repulsive normal force, N (>= 0)
+  double fs = 0.0;      // tangential force on j along t, N
+  bool sliding = false; // Coulomb limit reached this step
+};
+
+// Damping ratio for a restitution coefficient e of the linear spring-dashpot:
+// e = exp(-pi zeta / sqrt(1 - zeta^2))  <=>  zeta = -ln e / sqrt(pi^2 + ln^2 e).
+inline double damping_ratio_from_restitution(double e) {
+  const double l = std::log(e);
+  return -l / std::sqrt(M_PI * M_PI + l * l);
+}
+
+// Dashpot coefficient 2 zeta sqrt(m_eff k) for a spring k and an effective mass m_eff.
+inline double dashpot_for_damping_ratio(double zeta, double m_eff, double k) {
+  return 2.0 * zeta * std::sqrt(m_eff * k);
+}
+
+// One step of the spring-dashpot-Coulomb law for a touching contact (overlap > 0).
+// `shear` is the contact's tangential spring elongation s (m), advanced here: s += vs dt.
+// Normal: fn = max(kn overlap - eta_n vn, 0) (no tension).
+// Tangential (Cundall-Strack): trial fs = -(ks s + eta_s vs); when |fs| > mu fn the contact slips:
+// fs = mu fn in the direction of the trial force, s is rescaled so that the spring alone carries it
+// (s = -fs/ks), and the dashpot adds nothing while slipping.
+inline ContactForce spring_dashpot_coulomb(const SpringDashpotCoulomb& p, double overlap, double vn,
+                                           double vs, double dt, double& shear) {
+  ContactForce f;
+  f.fn = p.kn * overlap - p.eta_n * vn;
+  if (f.fn <= 0.0) {
+    // Separating faster than the spring pushes: no tension, hence no friction either.
+    f.fn = 0.0;
+    shear = 0.0;
+    return f;
+  }
+  shear += vs * dt;
+  const double trial = -(p.ks * shear + p.eta_s * vs);
+  const double limit = p.mu * f.fn;
+  if (std::abs(trial) > limit) {
+    f.sliding = true;
+    f.fs = std::copysign(limit, trial);
+    shear = p.ks > 0.0 ? -f.fs / p.ks : 0.0;
+  } else {
+    f.fs = trial;
+  }
+  return f;
+}
+
+// Water drag of paper eqs. 3-4 along one direction: magnitude CD a rho_w v^2 / 2, always opposing
+// the relative velocity v (repulsive while approaching, holding back while separating).
+// `half_cd_a_rho` = CD * a * rho_w / 2 with a = 2r the projected area per unit depth.
+inline double water_drag(double half_cd_a_rho, double v) { return -half_cd_a_rho * v * std::abs(v); }
+
+}  // namespace debrisbox

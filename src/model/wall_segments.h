@@ -1,0 +1,52 @@
+// Wall elements: the scene's polylines split into straight segments, with the neighbour links that
+// let a contact at a shared vertex be counted once. Pure geometry, no Box2D.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "scene/scene.h"
+
+namespace debrisbox {
+
+struct WallSegment {
+  double ax = 0, ay = 0;  // start point, m
+  double ux = 0, uy = 0;  // unit direction from start to end
+  double length = 0;      // m
+  std::int32_t prev = -1; // segment sharing the start point (same polyline), -1 if none
+  std::int32_t next = -1; // segment sharing the end point, -1 if none
+  std::int32_t wall = 0;  // index of the scene wall (polyline) it belongs to
+
+  double bx() const { return ax + ux * length; }
+  double by() const { return ay + uy * length; }
+};
+
+// Splits every polyline edge into equal elements no longer than the wall's element_length.
+std::vector<WallSegment> build_wall_segments(const std::vector<Wall>& walls);
+
+// Closest point of a segment to (px, py), with the vertex rule applied: a contact at a vertex shared
+// by two segments belongs to exactly one of them (the one ending there, unless the next segment sees
+// the point in its interior). Returns false when this segment must ignore the point.
+struct SegmentPoint {
+  double cx, cy;  // closest point on the segment
+};
+inline bool closest_point_owned(const WallSegment& s, const std::vector<WallSegment>& all, double px,
+                                double py, SegmentPoint& out) {
+  const double rx = px - s.ax, ry = py - s.ay;
+  double proj = rx * s.ux + ry * s.uy;
+  if (proj <= 0.0) {
+    if (s.prev >= 0) return false;  // the previous segment owns its end vertex
+    proj = 0.0;
+  } else if (proj >= s.length) {
+    if (s.next >= 0) {
+      const WallSegment& n = all[static_cast<std::size_t>(s.next)];
+      if ((px - n.ax) * n.ux + (py - n.ay) * n.uy > 0.0) return false;  // interior of next is closer
+    }
+    proj = s.length;
+  }
+  out.cx = s.ax + s.ux * proj;
+  out.cy = s.ay + s.uy * proj;
+  return true;
+}
+
+}  // namespace debrisbox
