@@ -1,0 +1,71 @@
+#include "sim/model_terms.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace debrisbox {
+
+namespace {
+
+InteractionLaw make_law(const InteractionClass& c) {
+  InteractionLaw l;
+  l.law.kn = c.kn;
+  l.law.ks = c.ks;
+  l.law.mu = c.mu;
+  if (c.damping == InteractionClass::Damping::restitution) {
+    l.from_restitution = true;
+    l.zeta = damping_ratio_from_restitution(c.restitution);
+  } else {
+    l.law.eta_n = c.eta_n;
+    l.law.eta_s = c.eta_s;
+  }
+  return l;
+}
+
+// Damping ratio of the normal dashpot of a class for a disk of mass m against a wall
+// (the largest ratio the class produces: m_eff <= m).
+double class_zeta(const InteractionLaw& l, double m) {
+  if (l.from_restitution) return l.zeta;
+  return l.law.eta_n / (2.0 * std::sqrt(m * l.law.kn));
+}
+
+}  // namespace
+
+ModelTerms ModelTerms::from_scene(const Scene& scene) {
+  ModelTerms t;
+  t.particle_particle = make_law(scene.particle_particle);
+  t.particle_wall = make_law(scene.particle_wall);
+  t.water = scene.water;
+  t.damping = scene.damping;
+  t.gravity = scene.gravity;
+  t.density = scene.density;
+  t.dt = scene.time.dt;
+  return t;
+}
+
+double ModelTerms::drag_coefficient(double r) const {
+  for (const DragClass& c : water->drag) {
+    if (r < c.below_radius) return c.cd;
+  }
+  return water->drag.back().cd;
+}
+
+double ModelTerms::half_drag_factor(double r) const {
+  if (!water) return 0.0;
+  return 0.5 * drag_coefficient(r) * (2.0 * r) * water->density;
+}
+
+StepLimit step_limit(const ModelTerms& terms, double m_min) {
+  StepLimit s;
+  s.m_min = m_min;
+  s.k_max = std::max({terms.particle_particle.law.kn, terms.particle_particle.law.ks,
+                      terms.particle_wall.law.kn, terms.particle_wall.law.ks});
+  s.zeta_max = std::max(class_zeta(terms.particle_particle, m_min), class_zeta(terms.particle_wall, m_min));
+  // Central differences on a damped oscillator are stable for omega dt <= 2 (sqrt(1 + zeta^2) - zeta).
+  const double z = s.zeta_max;
+  s.critical = 2.0 * std::sqrt(m_min / s.k_max) * (std::sqrt(1.0 + z * z) - z);
+  s.safe_fraction = kSafeStepFraction;
+  return s;
+}
+
+}  // namespace debrisbox

@@ -1,0 +1,340 @@
+#include "sim/simulation.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace debrisbox {
+
+Simulation::Simulation(ModelTerms terms, std::vector<WallSegment> segments,
+                       std::vector<std::uint8_t> record_segment, ParticleState state, double time_origin,
+                       std::int64_t steps)
+    : terms_(std::move(terms)),
+      segments_(std::move(segments)),
+      record_segment_(std::move(record_segment)),
+      state_(std::move(state)),
+      detector_(segments_, terms_.water ? terms_.water->gap : 0.0,
+                [this](PairSlot& p) { init_pair(p); }, [this](WallSlot& w) { init_wall(w); }),
+      time_origin_(time_origin),
+      steps_(steps) {
+  reach_ = terms_.water ? terms_.water->gap : 0.0;
+  record_segment_.resize(segments_.size(), 0);
+  any_record_ = std::any_of(record_segment_.begin(), record_segment_.end(), [](auto r) { return r != 0; });
+  seg_fx_.assign(segments_.size(), 0.0);
+  seg_fy_.assign(segments_.size(), 0.0);
+  fx_.assign(state_.size(), 0.0);
+  fy_.assign(state_.size(), 0.0);
+  torque_.assign(state_.size(), 0.0);
+  detector_.insert_particles(state_);
+}
+
+// Per-contact coefficients, fixed for the contact's lifetime: dashpots from restitution need the
+// effective mass of the pair; drag uses the smaller disk's radius and CD (DESIGN §2).
+void Simulation::init_pair(PairSlot& p) const {
+  const auto i = static_cast<std::size_t>(p.i), j = static_cast<std::size_t>(p.j);
+  const InteractionLaw& l = terms_.particle_particle;
+  if (l.from_restitution) {
+    const double mi = state_.mass[i], mj = state_.mass[j];
+    // A fixed disk acts as infinitely heavy: m_eff is then the mobile disk's mass.
+    const double m_eff = state_.fixed[i] ? mj : state_.fixed[j] ? mi : mi * mj / (mi + mj);
+    p.eta_n = dashpot_for_damping_ratio(l.zeta, m_eff, l.law.kn);
+    p.eta_s = dashpot_for_damping_ratio(l.zeta, m_eff, l.law.ks);
+  } else {
+    p.eta_n = l.law.eta_n;
+    p.eta_s = l.law.eta_s;
+  }
+  p.drag = terms_.half_drag_factor(std::min(state_.radius[i], state_.radius[j]));
+}
+
+void Simulation::init_wall(WallSlot& w) const {
+  const auto i = static_cast<std::size_t>(w.i);
+  const InteractionLaw& l = terms_.particle_wall;
+  if (l.from_restitution) {
+    w.eta_n = dashpot_for_damping_ratio(l.zeta, state_.mass[i], l.law.kn);
+    w.eta_s = dashpot_for_damping_ratio(l.zeta, state_.mass[i], l.law.ks);
+  } else {
+    w.eta_n = l.law.eta_n;
+    w.eta_s = l.law.eta_s;
+  }
+  w.drag = terms_.half_drag_factor(state_.radius[i]);
+}
+
+void Simulation::step() {
+  detector_.update(state_, terms_.dt);
+  std::fill(fx_.begin(), fx_.end(), 0.0);
+  std::fill(fy_.begin(), fy_.end(), 0.0);
+  std::fill(torque_.begin(), torque_.end(), 0.0);
+  const bool water = terms_.water.has_value();
+  if (water) {
+    pair_forces<true>();
+    any_record_ ? wall_forces<true, true>() : wall_forces<true, false>();
+  } else {
+    pair_forces<false>();
+    any_record_ ? wall_forces<false, true>() : wall_forces<false, false>();
+  }
+  terms_.damping ? integrate<true>() : integrate<false>();
+  ++steps_;
+}
+
+template <bool kWater>
+void Simulation::pair_forces() {
+  const double dt = terms_.dt;
+  const double reach = reach_;
+  SpringDashpotCoulomb law = terms_.particle_particle.law;
+  const double* x = state_.x.data();
+  const double* y = state_.y.data();
+  const double* vx = state_.vx.data();
+  const double* vy = state_.vy.data();
+  const double* w = state_.omega.data();
+  const double* r = state_.radius.data();
+  double* fx = fx_.data();
+  double* fy = fy_.data();
+  double* tq = torque_.data();
+  for (PairSlot& c : detector_.pairs()) {
+    const auto i = static_cast<std::size_t>(c.i), j = static_cast<std::size_t>(c.j);
+    const double dx = x[j] - x[i], dy = y[j] - y[i];
+    const double d2 = dx * dx + dy * dy;
+    const double touch = r[i] + r[j];
+    const double far = touch + reach;
+    if (d2 >= far * far) {
+      c.shear = 0.0;
+      continue;
+    }
+    const double d = std::sqrt(d2);
+    double nx = 1.0, ny = 0.0;
+    if (d > 0.0) {
+      nx = dx / d;
+      ny = dy / d;
+    }
+    const double overlap = touch - d;
+    const double li = r[i] - 0.5 * overlap, lj = r[j] - 0.5 * overlap;
+    const double rvx = vx[j] - vx[i], rvy = vy[j] - vy[i];
+    const double vn = rvx * nx + rvy * ny;
+    const double vs = -rvx * ny + rvy * nx - w[i] * li - w[j] * lj;
+    double fn = 0.0, fs = 0.0;
+    if (overlap > 0.0) {
+      law.eta_n = c.eta_n;
+      law.eta_s = c.eta_s;
+      const ContactForce f = spring_dashpot_coulomb(law, overlap, vn, vs, dt, c.shear);
+      fn = f.fn;
+      fs = f.fs;
+    } else {
+      c.shear = 0.0;
+    }
+    if constexpr (kWater) {
+      fn += water_drag(c.drag, vn);
+      fs += water_drag(c.drag, vs);
+    }
+    // Force on j: fn n + fs t, t = (-ny, nx); on i the opposite. Both get torque -fs * lever.
+    const double fxj = fn * nx - fs * ny, fyj = fn * ny + fs * nx;
+    fx[j] += fxj;
+    fy[j] += fyj;
+    fx[i] -= fxj;
+    fy[i] -= fyj;
+    tq[i] -= fs * li;
+    tq[j] -= fs * lj;
+  }
+}
+
+template <bool kWater, bool kRecord>
+void Simulation::wall_forces() {
+  const double dt = terms_.dt;
+  const double reach = reach_;
+  SpringDashpotCoulomb law = terms_.particle_wall.law;
+  if constexpr (kRecord) {
+    std::fill(seg_fx_.begin(), seg_fx_.end(), 0.0);
+    std::fill(seg_fy_.begin(), seg_fy_.end(), 0.0);
+  }
+  for (WallSlot& c : detector_.wall_pairs()) {
+    const auto i = static_cast<std::size_t>(c.i);
+    const auto k = static_cast<std::size_t>(c.seg);
+    const WallSegment& s = segments_[k];
+    const double px = state_.x[i], py = state_.y[i], ri = state_.radius[i];
+    SegmentPoint cp;
+    if (!closest_point_owned(s, segments_, px, py, cp)) {
+      c.shear = 0.0;
+      continue;
+    }
+    // n from the particle to the wall's closest point; the wall plays partner j, at rest.
+    const double dx = cp.cx - px, dy = cp.cy - py;
+    const double d2 = dx * dx + dy * dy;
+    const double far = ri + reach;
+    if (d2 >= far * far) {
+      c.shear = 0.0;
+      continue;
+    }
+    const double d = std::sqrt(d2);
+    double nx = -s.uy, ny = s.ux;  // centre exactly on the segment: push along the left normal
+    if (d > 0.0) {
+      nx = dx / d;
+      ny = dy / d;
+    }
+    const double overlap = ri - d;
+    const double li = ri - 0.5 * overlap;
+    const double vn = -(state_.vx[i] * nx + state_.vy[i] * ny);
+    const double vs = -(-state_.vx[i] * ny + state_.vy[i] * nx) - state_.omega[i] * li;
+    double fn = 0.0, fs = 0.0;
+    if (overlap > 0.0) {
+      law.eta_n = c.eta_n;
+      law.eta_s = c.eta_s;
+      const ContactForce f = spring_dashpot_coulomb(law, overlap, vn, vs, dt, c.shear);
+      fn = f.fn;
+      fs = f.fs;
+    } else {
+      c.shear = 0.0;
+    }
+    if constexpr (kWater) {
+      fn += water_drag(c.drag, vn);
+      fs += water_drag(c.drag, vs);
+    }
+    const double fxw = fn * nx - fs * ny, fyw = fn * ny + fs * nx;  // force on the wall
+    fx_[i] -= fxw;
+    fy_[i] -= fyw;
+    torque_[i] -= fs * li;
+    if constexpr (kRecord) {
+      seg_fx_[k] += fxw;
+      seg_fy_[k] += fyw;
+    }
+  }
+}
+
+// Leapfrog (Cundall's central differences): v(t+dt/2) = v(t-dt/2) + dt F(t)/m, x(t+dt) = x(t) + dt v(t+dt/2).
+// Global damping -C v is taken at mid-step, (v+ + v-)/2, which keeps it unconditionally stable:
+// v+ = (v- (1 - c) + dt a) / (1 + c), c = C dt / (2 m).
+template <bool kDamping>
+void Simulation::integrate() {
+  const double dt = terms_.dt;
+  const double gx = terms_.gravity.x, gy = terms_.gravity.y;
+  [[maybe_unused]] double ct = 0.0, cr = 0.0;
+  if constexpr (kDamping) {
+    ct = terms_.damping->translational * 0.5 * dt;
+    cr = terms_.damping->rotational * 0.5 * dt;
+  }
+  const std::size_t n = state_.size();
+  double* x = state_.x.data();
+  double* y = state_.y.data();
+  double* vx = state_.vx.data();
+  double* vy = state_.vy.data();
+  double* th = state_.angle.data();
+  double* w = state_.omega.data();
+  const double* im = state_.inv_mass.data();
+  const double* ii = state_.inv_inertia.data();
+  const std::uint8_t* alive = state_.alive.data();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (im[i] == 0.0 || !alive[i]) continue;  // fixed or removed
+    const double ax = fx_[i] * im[i] + gx, ay = fy_[i] * im[i] + gy;
+    const double alpha = torque_[i] * ii[i];
+    if constexpr (kDamping) {
+      const double c = ct * im[i], d = cr * ii[i];
+      vx[i] = (vx[i] * (1.0 - c) + dt * ax) / (1.0 + c);
+      vy[i] = (vy[i] * (1.0 - c) + dt * ay) / (1.0 + c);
+      w[i] = (w[i] * (1.0 - d) + dt * alpha) / (1.0 + d);
+    } else {
+      vx[i] += dt * ax;
+      vy[i] += dt * ay;
+      w[i] += dt * alpha;
+    }
+    x[i] += dt * vx[i];
+    y[i] += dt * vy[i];
+    th[i] += dt * w[i];
+  }
+}
+
+std::int64_t Simulation::remove_outside(Vec2d lo, Vec2d hi) {
+  std::int64_t count = 0;
+  for (std::size_t i = 0; i < state_.size(); ++i) {
+    if (!state_.alive[i]) continue;
+    const double x = state_.x[i], y = state_.y[i];
+    // A NaN position is not "outside": the watchdog reports it instead of silently removing it.
+    if (x < lo.x || x > hi.x || y < lo.y || y > hi.y) {
+      state_.alive[i] = 0;
+      state_.vx[i] = state_.vy[i] = state_.omega[i] = 0.0;
+      detector_.remove_particle(static_cast<std::int32_t>(i));
+      ++count;
+    }
+  }
+  removed_ += count;
+  return count;
+}
+
+std::int64_t Simulation::alive_count() const {
+  return std::count(state_.alive.begin(), state_.alive.end(), std::uint8_t{1});
+}
+
+ContactMeasure Simulation::measure_contacts() const {
+  ContactMeasure m;
+  const ParticleState& s = state_;
+  const auto note = [&](double overlap, double rmin, double kn, double ks, double shear, std::int32_t who) {
+    ++m.touching;
+    const double ratio = overlap / rmin;
+    if (ratio > m.max_overlap_ratio) {
+      m.max_overlap_ratio = ratio;
+      m.max_overlap_particle = who;
+    }
+    m.elastic_energy += 0.5 * kn * overlap * overlap + 0.5 * ks * shear * shear;
+  };
+  for (const PairSlot& c : detector_.pairs()) {
+    const auto i = static_cast<std::size_t>(c.i), j = static_cast<std::size_t>(c.j);
+    const double d = std::hypot(s.x[j] - s.x[i], s.y[j] - s.y[i]);
+    const double overlap = s.radius[i] + s.radius[j] - d;
+    if (!(overlap > 0.0)) continue;
+    const bool i_smaller = s.radius[i] <= s.radius[j];
+    note(overlap, std::min(s.radius[i], s.radius[j]), terms_.particle_particle.law.kn,
+         terms_.particle_particle.law.ks, c.shear, i_smaller ? c.i : c.j);
+  }
+  for (const WallSlot& c : detector_.wall_pairs()) {
+    const auto i = static_cast<std::size_t>(c.i);
+    SegmentPoint cp;
+    if (!closest_point_owned(segments_[static_cast<std::size_t>(c.seg)], segments_, s.x[i], s.y[i], cp)) continue;
+    const double overlap = s.radius[i] - std::hypot(cp.cx - s.x[i], cp.cy - s.y[i]);
+    if (!(overlap > 0.0)) continue;
+    note(overlap, s.radius[i], terms_.particle_wall.law.kn, terms_.particle_wall.law.ks, c.shear, c.i);
+  }
+  return m;
+}
+
+EnergyMeasure Simulation::measure_energy() const {
+  EnergyMeasure e;
+  const ParticleState& s = state_;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (!s.mobile(i)) continue;
+    const double inertia = 0.5 * s.mass[i] * s.radius[i] * s.radius[i];
+    e.kinetic += 0.5 * s.mass[i] * (s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i]) + 0.5 * inertia * s.omega[i] * s.omega[i];
+    e.potential -= s.mass[i] * (terms_.gravity.x * s.x[i] + terms_.gravity.y * s.y[i]);
+  }
+  return e;
+}
+
+void Simulation::restore_history(const std::vector<PairHistory>& pairs, const std::vector<WallHistory>& walls) {
+  auto& slots = detector_.pairs();
+  for (const PairHistory& h : pairs) {
+    auto it = std::lower_bound(slots.begin(), slots.end(), h, [](const PairSlot& s, const PairHistory& k) {
+      return s.i != k.i ? s.i < k.i : s.j < k.j;
+    });
+    if (it != slots.end() && it->i == h.i && it->j == h.j) it->shear = h.shear;
+  }
+  auto& wslots = detector_.wall_pairs();
+  for (const WallHistory& h : walls) {
+    auto it = std::lower_bound(wslots.begin(), wslots.end(), h, [](const WallSlot& s, const WallHistory& k) {
+      return s.i != k.i ? s.i < k.i : s.seg < k.seg;
+    });
+    if (it != wslots.end() && it->i == h.i && it->seg == h.seg) it->shear = h.shear;
+  }
+}
+
+std::vector<PairHistory> Simulation::pair_history() const {
+  std::vector<PairHistory> out;
+  for (const PairSlot& c : detector_.pairs()) {
+    if (c.shear != 0.0) out.push_back({c.i, c.j, c.shear});
+  }
+  return out;
+}
+
+std::vector<WallHistory> Simulation::wall_history() const {
+  std::vector<WallHistory> out;
+  for (const WallSlot& c : detector_.wall_pairs()) {
+    if (c.shear != 0.0) out.push_back({c.i, c.seg, c.shear});
+  }
+  return out;
+}
+
+}  // namespace debrisbox

@@ -1,0 +1,100 @@
+// One running simulation: the double-precision state, the contact candidates from the Box2D seam, the
+// model terms, and the leapfrog step. Observers read it between steps; nothing here writes files.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "model/particle_state.h"
+#include "model/wall_segments.h"
+#include "sim/model_terms.h"
+#include "world/contact_detector.h"
+
+namespace debrisbox {
+
+// History of one touching contact, as stored in checkpoints.
+struct PairHistory {
+  std::int32_t i, j;
+  double shear;
+};
+struct WallHistory {
+  std::int32_t i, seg;
+  double shear;
+};
+
+// What the contacts look like now (computed on demand from the exact geometry, not in the step).
+struct ContactMeasure {
+  std::int64_t touching = 0;        // pairs and wall contacts with overlap > 0
+  double max_overlap_ratio = 0.0;   // overlap / smaller radius (wall: / radius)
+  std::int32_t max_overlap_particle = -1;
+  double elastic_energy = 0.0;      // J per metre: sum of kn d^2/2 + ks s^2/2
+};
+
+struct EnergyMeasure {
+  double kinetic = 0.0;    // translational + rotational, J/m
+  double potential = 0.0;  // -sum m g.x, J/m
+  double elastic = 0.0;
+  double total() const { return kinetic + potential + elastic; }
+};
+
+class Simulation {
+ public:
+  // `time0` is the simulated time of `state`; `step0` the steps already taken since time0's origin
+  // (time = time0 + (steps - step0_origin) dt is kept exact by counting steps, never by summing dt).
+  Simulation(ModelTerms terms, std::vector<WallSegment> segments, std::vector<std::uint8_t> record_segment,
+             ParticleState state, double time_origin, std::int64_t steps);
+
+  // Restores contact histories (after a checkpoint or a start from another scene).
+  void restore_history(const std::vector<PairHistory>& pairs, const std::vector<WallHistory>& walls);
+  std::vector<PairHistory> pair_history() const;
+  std::vector<WallHistory> wall_history() const;
+
+  void step();
+
+  double time() const { return time_origin_ + static_cast<double>(steps_) * terms_.dt; }
+  double time_origin() const { return time_origin_; }
+  std::int64_t steps() const { return steps_; }
+  const ParticleState& state() const { return state_; }
+  const ModelTerms& terms() const { return terms_; }
+  const std::vector<WallSegment>& segments() const { return segments_; }
+  const ContactDetector& detector() const { return detector_; }
+
+  // Removes particles whose centre is outside [lo, hi]; returns how many were removed now.
+  std::int64_t remove_outside(Vec2d lo, Vec2d hi);
+  std::int64_t removed() const { return removed_; }
+  std::int64_t alive_count() const;
+
+  ContactMeasure measure_contacts() const;
+  // Kinetic and gravitational energy; `elastic` is left 0 (it comes with measure_contacts()).
+  EnergyMeasure measure_energy() const;
+
+  // Force on each wall segment from the last step (only for segments that record; zero otherwise).
+  const std::vector<double>& segment_force_x() const { return seg_fx_; }
+  const std::vector<double>& segment_force_y() const { return seg_fy_; }
+
+ private:
+  template <bool kWater>
+  void pair_forces();
+  template <bool kWater, bool kRecord>
+  void wall_forces();
+  template <bool kDamping>
+  void integrate();
+  void init_pair(PairSlot& p) const;
+  void init_wall(WallSlot& w) const;
+
+  ModelTerms terms_;
+  std::vector<WallSegment> segments_;
+  std::vector<std::uint8_t> record_segment_;
+  bool any_record_ = false;
+  ParticleState state_;
+  ContactDetector detector_;
+  double time_origin_;
+  std::int64_t steps_;
+  std::int64_t removed_ = 0;
+  double reach_ = 0.0;  // water gap
+  std::vector<double> fx_, fy_, torque_;
+  std::vector<double> seg_fx_, seg_fy_;
+};
+
+}  // namespace debrisbox

@@ -1,0 +1,92 @@
+#include "sim/watchdog.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace debrisbox {
+
+namespace {
+
+std::string fmt(const char* f, double a) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, a);
+  return b;
+}
+
+std::string where(std::int32_t i, double x, double y, double t) {
+  char b[160];
+  std::snprintf(b, sizeof b, "particle #%d at (%.4g, %.4g) m, t = %.6g s", i, x, y, t);
+  return b;
+}
+
+}  // namespace
+
+Watchdog::Watchdog(const WatchdogSettings& settings, double critical_dt)
+    : settings_(settings), critical_dt_(critical_dt) {}
+
+std::optional<WatchdogTrip> Watchdog::check(const Simulation& sim) {
+  const ParticleState& s = sim.state();
+  const double t = sim.time();
+  const std::string advice = "reduce /time/dt (now " + fmt("%.3g", sim.terms().dt) + " s, critical " +
+                             fmt("%.3g", critical_dt_) + " s) or check the contact stiffness and masses";
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (!s.alive[i]) continue;
+    if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || !std::isfinite(s.vx[i]) || !std::isfinite(s.vy[i]) ||
+        !std::isfinite(s.omega[i])) {
+      WatchdogTrip trip{"non-finite state", static_cast<std::int32_t>(i), s.x[i], s.y[i], t, ""};
+      trip.message = "watchdog: non-finite position or velocity of " + where(trip.particle, s.x[i], s.y[i], t) +
+                     "; " + advice;
+      return trip;
+    }
+  }
+  const ContactMeasure c = sim.measure_contacts();
+  if (c.max_overlap_ratio > settings_.max_overlap_ratio) {
+    const auto i = static_cast<std::size_t>(c.max_overlap_particle);
+    WatchdogTrip trip{"overlap", c.max_overlap_particle, s.x[i], s.y[i], t, ""};
+    trip.message = "watchdog: overlap of " + fmt("%.3g", c.max_overlap_ratio) + " of the radius (limit " +
+                   fmt("%.3g", settings_.max_overlap_ratio) + ", /watchdog/max_overlap_ratio) for " +
+                   where(trip.particle, s.x[i], s.y[i], t) + "; the contacts are too soft for the load or the " +
+                   "impact speed: raise /contact/.../kn, or " + advice;
+    return trip;
+  }
+  EnergyMeasure e = sim.measure_energy();
+  e.elastic = c.elastic_energy;
+  const double total = e.total();
+  if (!memory_.started) {
+    memory_ = {true, total, e.kinetic};
+    return std::nullopt;
+  }
+  memory_.kinetic_peak = std::max(memory_.kinetic_peak, e.kinetic);
+  // Scale of the energy in play: the largest kinetic energy seen, the elastic energy now, and a floor of
+  // a millimetre's fall of every particle (so a system at rest does not trip on round-off).
+  double floor = 0.0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.mobile(i)) floor += s.mass[i];
+  }
+  floor *= std::hypot(sim.terms().gravity.x, sim.terms().gravity.y) * 1e-3;
+  const double scale = std::max({memory_.kinetic_peak, e.elastic, floor});
+  const double rise = total - memory_.energy_min;
+  if (rise > settings_.energy_tolerance * scale) {
+    // Point at the fastest particle: where the instability shows first.
+    std::size_t fastest = 0;
+    double vmax = -1.0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (!s.mobile(i)) continue;
+      const double v = std::hypot(s.vx[i], s.vy[i]);
+      if (v > vmax) {
+        vmax = v;
+        fastest = i;
+      }
+    }
+    WatchdogTrip trip{"energy rise", static_cast<std::int32_t>(fastest), s.x[fastest], s.y[fastest], t, ""};
+    trip.message = "watchdog: total mechanical energy rose by " + fmt("%.3g", rise) + " J/m (" +
+                   fmt("%.3g", 100.0 * rise / scale) + " % of its scale, limit " +
+                   fmt("%.3g", 100.0 * settings_.energy_tolerance) + " %) with no source; fastest is " +
+                   where(trip.particle, trip.x, trip.y, t) + " at " + fmt("%.3g", vmax) + " m/s; " + advice;
+    return trip;
+  }
+  memory_.energy_min = std::min(memory_.energy_min, total);
+  return std::nullopt;
+}
+
+}  // namespace debrisbox

@@ -1,0 +1,49 @@
+// The stability watchdog: stops a run that has gone wrong, saying which particle, where, when,
+// and what to change. Checks every `check_every` steps (cheap against the step itself):
+//  - a non-finite position, velocity or spin;
+//  - an overlap above max_overlap_ratio of the smaller radius (contacts far too soft, or dt too large);
+//  - total mechanical energy (kinetic + gravitational + elastic) rising above its running minimum by
+//    more than energy_tolerance of its scale. With only dissipative terms besides springs and gravity,
+//    that energy can only fall; a rise means the integration is unstable.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "scene/scene.h"
+#include "sim/simulation.h"
+
+namespace debrisbox {
+
+struct WatchdogTrip {
+  std::string reason;      // "non-finite state", "overlap", "energy rise"
+  std::int32_t particle = -1;
+  double x = 0.0, y = 0.0; // m
+  double time = 0.0;       // s
+  std::string message;     // the full sentence for the user, advice included
+};
+
+// What the energy check remembers between checks (saved in checkpoints for bit-identical resumes).
+struct WatchdogMemory {
+  bool started = false;
+  double energy_min = 0.0;
+  double kinetic_peak = 0.0;
+};
+
+class Watchdog {
+ public:
+  Watchdog(const WatchdogSettings& settings, double critical_dt);
+  bool due(std::int64_t steps) const { return steps % settings_.check_every == 0; }
+  std::optional<WatchdogTrip> check(const Simulation& sim);
+  const WatchdogMemory& memory() const { return memory_; }
+  void restore(const WatchdogMemory& m) { memory_ = m; }
+  // Particles were removed: their energy left with them, so the running minimum starts again.
+  void rebase() { memory_.started = false; }
+
+ private:
+  WatchdogSettings settings_;
+  double critical_dt_;
+  WatchdogMemory memory_;
+};
+
+}  // namespace debrisbox
