@@ -1,0 +1,361 @@
+#include "app/run_scene.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+#include "analysis/series.h"
+#include "app/progress.h"
+#include "app/scene_plan.h"
+#include "io/atomic_file.h"
+#include "io/checkpoint.h"
+#include "scene/scene_error.h"
+#include "sim/simulation.h"
+#include "sim/watchdog.h"
+#include "version.h"
+
+namespace debrisbox {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// One run of one scene of the chain (the scene asked for, or a prerequisite).
+struct RunRequest {
+  const ScenePlan* plan = nullptr;
+  std::size_t index = 0;              // in plan->chain
+  fs::path out_dir;
+  fs::path cache_dir;
+  double end = 0.0;                   // s
+  std::optional<Checkpoint> resume;   // continue this scene from here
+  double extra_checkpoint = -1.0;     // also write a checkpoint at this time (for the cache) ...
+  fs::path extra_checkpoint_file;     // ... to this file
+  bool quiet = false;
+  bool top = true;                    // the scene asked for (not a prerequisite)
+};
+
+struct RunOutcome {
+  int status = kExitDone;
+};
+
+std::string num(double v, const char* f = "%.6g") {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+std::string checkpoint_name(double t) { return "t" + num(t) + ".ckpt"; }
+
+// Default domain: the box of the walls and the root's initial particles, widened on every side by half
+// its larger side (at least 10 m), so that a particle leaving it has clearly left the scene.
+Domain scene_domain(const Scene& scene, const ParticleState& root) {
+  if (scene.domain) return *scene.domain;
+  double lx = std::numeric_limits<double>::infinity(), ly = lx, hx = -lx, hy = -lx;
+  const auto take = [&](double x, double y, double r) {
+    lx = std::min(lx, x - r);
+    ly = std::min(ly, y - r);
+    hx = std::max(hx, x + r);
+    hy = std::max(hy, y + r);
+  };
+  for (const Wall& w : scene.walls) {
+    for (const Vec2d& p : w.points) take(p.x, p.y, 0.0);
+  }
+  for (std::size_t i = 0; i < root.size(); ++i) take(root.x[i], root.y[i], root.radius[i]);
+  const double margin = std::max(10.0, 0.5 * std::max(hx - lx, hy - ly));
+  return Domain{{lx - margin, ly - margin}, {hx + margin, hy + margin}};
+}
+
+std::string provenance(const ScenePlan& plan, std::size_t index) {
+  const Scene& s = plan.chain[index];
+  return std::string("debrisbox ") + kVersion + ", scene " + s.name + " (" + s.file + ", hash " +
+         plan.hashes[index] + ")";
+}
+
+fs::path prerequisite_checkpoint_file(const ScenePlan& plan, std::size_t index, const fs::path& cache_dir) {
+  const Scene& scene = plan.chain[index];
+  const Scene& prereq = plan.chain[index - 1];
+  return cache_dir / (prereq.name + "-" + plan.hashes[index - 1] + "-" + checkpoint_name(scene.start->at));
+}
+
+RunOutcome run_one(const RunRequest& req);
+
+// The state a chained scene starts from: the prerequisite's checkpoint at start.at, cached by content.
+std::optional<Checkpoint> prerequisite_state(const RunRequest& req, int& status) {
+  const ScenePlan& plan = *req.plan;
+  const Scene& scene = plan.chain[req.index];
+  const Scene& prereq = plan.chain[req.index - 1];
+  const fs::path file = prerequisite_checkpoint_file(plan, req.index, req.cache_dir);
+  if (fs::exists(file)) {
+    try {
+      Checkpoint c = read_checkpoint(file);
+      if (c.scene_hash == plan.hashes[req.index - 1]) {
+        if (!req.quiet) {
+          std::cerr << "reusing the cached state of " << prereq.name << " at t = " << num(c.time()) << " s ("
+                    << file.string() << ")\n";
+        }
+        return c;
+      }
+    } catch (const std::exception& e) {
+      std::cerr << "ignoring a damaged cache file: " << e.what() << "\n";
+    }
+  }
+  if (!req.quiet) {
+    std::cerr << "running the prerequisite " << prereq.file << " to t = " << num(scene.start->at) << " s\n";
+  }
+  RunRequest pre;
+  pre.plan = req.plan;
+  pre.index = req.index - 1;
+  pre.out_dir = req.cache_dir / (prereq.name + "-" + plan.hashes[req.index - 1]);
+  pre.cache_dir = req.cache_dir;
+  pre.end = scene.start->at;
+  pre.extra_checkpoint = scene.start->at;
+  pre.extra_checkpoint_file = file;
+  pre.quiet = req.quiet;
+  pre.top = false;
+  const RunOutcome out = run_one(pre);
+  if (out.status != kExitDone) {
+    status = out.status;
+    return std::nullopt;
+  }
+  return read_checkpoint(file);
+}
+
+nlohmann::json terms_json(const Scene& scene) {
+  nlohmann::json t;
+  t["water_drag"] = scene.water.has_value();
+  t["global_damping"] = scene.damping.has_value();
+  bool probes = false;
+  for (const Wall& w : scene.walls) probes = probes || w.record_forces;
+  t["wall_probes"] = probes;
+  return t;
+}
+
+RunOutcome run_one(const RunRequest& req) {
+  const ScenePlan& plan = *req.plan;
+  const Scene& scene = plan.chain[req.index];
+  const std::string hash = plan.hashes[req.index];
+  const ModelTerms terms = ModelTerms::from_scene(scene);
+  const std::vector<WallSegment> segments = build_wall_segments(scene.walls);
+  std::vector<std::uint8_t> record(segments.size(), 0);
+  for (std::size_t k = 0; k < segments.size(); ++k) {
+    record[k] = scene.walls[static_cast<std::size_t>(segments[k].wall)].record_forces ? 1 : 0;
+  }
+
+  // The starting state.
+  ParticleState state;
+  double time_origin = 0.0;
+  std::int64_t steps0 = 0;
+  std::int64_t removed0 = 0;
+  std::vector<PairHistory> pair_hist;
+  std::vector<WallHistory> wall_hist;
+  Series series;
+  std::optional<WatchdogMemory> watchdog_memory;
+  if (req.resume) {
+    const Checkpoint& c = *req.resume;
+    state = checkpoint_state(c, scene.density);
+    time_origin = c.time_origin;
+    steps0 = c.steps;
+    removed0 = c.removed;
+    pair_hist = c.pairs;
+    wall_hist = c.walls;
+    series.set_lines(c.series_lines);
+    watchdog_memory = c.watchdog;
+  } else if (req.index > 0) {
+    int status = kExitDone;
+    std::optional<Checkpoint> c = prerequisite_state(req, status);
+    if (!c) return {status};
+    state = checkpoint_state(*c, scene.density);
+    time_origin = c->time();
+    removed0 = c->removed;
+    pair_hist = c->pairs;  // wall histories belong to the prerequisite's geometry: dropped
+  } else {
+    state = plan.root_state;
+  }
+
+  Simulation sim(terms, segments, record, std::move(state), time_origin, steps0);
+  sim.restore_history(pair_hist, wall_hist);
+  const Domain domain = scene_domain(scene, plan.root_state);
+  Watchdog watchdog(scene.watchdog, plan.limits[req.index].critical);
+  if (watchdog_memory) watchdog.restore(*watchdog_memory);
+
+  const double dt = scene.time.dt;
+  const std::int64_t end_steps = std::llround((req.end - time_origin) / dt);
+  const std::int64_t out_every = std::max<std::int64_t>(1, std::llround(scene.time.output_interval / dt));
+  std::vector<std::pair<std::int64_t, fs::path>> checkpoint_at;
+  for (double t : scene.output.checkpoints) {
+    const std::int64_t k = std::llround((t - time_origin) / dt);
+    if (k > steps0 && k <= end_steps) checkpoint_at.emplace_back(k, req.out_dir / "checkpoints" / checkpoint_name(t));
+  }
+  if (req.extra_checkpoint >= 0.0) {
+    checkpoint_at.emplace_back(std::llround((req.extra_checkpoint - time_origin) / dt), req.extra_checkpoint_file);
+  }
+
+  const std::string prov = provenance(plan, req.index);
+  std::int64_t removed_total = removed0;
+  const auto write_series = [&] {
+    if (scene.output.series) write_file_atomically(req.out_dir / "series.csv", series.csv(prov));
+  };
+  const auto snapshot = [&] {
+    Checkpoint c = make_checkpoint(sim, scene.name, hash, watchdog.memory(), series.lines());
+    c.removed = removed_total;
+    return c;
+  };
+
+  const auto wall_start = std::chrono::steady_clock::now();
+  std::int64_t alive = sim.alive_count();
+  double particle_steps = 0.0;
+  Progress progress(scene.name, sim.time(), time_origin + static_cast<double>(end_steps) * dt,
+                    !req.quiet && stderr_is_terminal());
+
+  std::optional<WatchdogTrip> trip;
+  std::optional<Checkpoint> last_good;
+  const auto observe = [&](bool force_row) {
+    const std::int64_t k = sim.steps();
+    const bool row = force_row || k % out_every == 0 || k == end_steps;
+    if (row || watchdog.due(k)) {
+      const std::int64_t gone = sim.remove_outside(domain.min, domain.max);
+      if (gone > 0) {
+        removed_total += gone;
+        alive -= gone;
+        watchdog.rebase();
+      }
+      trip = watchdog.check(sim);
+      if (trip) return;
+    }
+    if (row) {
+      series.add(measure_series_row(sim, scene.output.front_direction));
+      last_good = snapshot();
+    }
+    for (const auto& [step, path] : checkpoint_at) {
+      if (step == k) write_checkpoint(path, last_good && last_good->steps == k ? *last_good : snapshot());
+    }
+  };
+
+  fs::create_directories(req.out_dir);
+  if (!req.resume) observe(true);
+  while (!trip && sim.steps() < end_steps) {
+    sim.step();
+    particle_steps += static_cast<double>(alive);
+    observe(false);
+    progress.update(sim.time(), sim.steps() - steps0, particle_steps);
+  }
+  progress.finish(sim.time(), sim.steps() - steps0, particle_steps);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+
+  write_series();
+  if (!trip) write_checkpoint(req.out_dir / "checkpoints" / "final.ckpt", snapshot());
+  if (trip && last_good) write_checkpoint(req.out_dir / "checkpoints" / "last_good.ckpt", *last_good);
+
+  const double simulated = sim.time() - (time_origin + static_cast<double>(steps0) * dt);
+  nlohmann::json summary;
+  summary["program"] = "debrisbox";
+  summary["version"] = kVersion;
+  summary["scene"] = {{"name", scene.name}, {"file", scene.file}, {"hash", hash}};
+  if (scene.start) summary["scene"]["start"] = {{"from", scene.start->from}, {"at", scene.start->at}};
+  summary["particles"] = {{"count", sim.state().size()}, {"alive", sim.alive_count()}, {"removed", removed_total},
+                          {"fixed", std::count(sim.state().fixed.begin(), sim.state().fixed.end(), 1)}};
+  summary["wall_segments"] = segments.size();
+  summary["time"] = {{"dt", dt},
+                     {"critical_dt", plan.limits[req.index].critical},
+                     {"dt_ratio", dt / plan.limits[req.index].critical},
+                     {"from", time_origin + static_cast<double>(steps0) * dt},
+                     {"to", sim.time()}};
+  summary["steps"] = sim.steps() - steps0;
+  summary["wall_time_s"] = wall;
+  summary["particle_steps_per_s"] = wall > 0.0 ? particle_steps / wall : 0.0;
+  summary["real_time_factor"] = wall > 0.0 ? simulated / wall : 0.0;
+  summary["terms"] = terms_json(scene);
+  if (trip) {
+    summary["watchdog"] = {{"state", "tripped"},
+                           {"reason", trip->reason},
+                           {"particle", trip->particle},
+                           {"x", trip->x},
+                           {"y", trip->y},
+                           {"time", trip->time},
+                           {"message", trip->message},
+                           {"last_good_checkpoint",
+                            last_good ? (req.out_dir / "checkpoints" / "last_good.ckpt").string() : ""}};
+  } else {
+    summary["watchdog"] = {{"state", "ok"}};
+  }
+  if (!series.lines().empty()) {
+    const SeriesRow& r = series.last();
+    summary["final"] = {{"kinetic_energy", r.kinetic_energy}, {"mean_speed", r.mean_speed},
+                        {"max_speed", r.max_speed},        {"front", r.front},
+                        {"contacts", r.contacts},          {"max_overlap_ratio", r.max_overlap_ratio}};
+  }
+  summary["settings"] = nlohmann::json::parse(scene.canonical_json);
+  write_file_atomically(req.out_dir / "summary.json", summary.dump(2) + "\n");
+
+  if (trip) {
+    std::cerr << scene.file << ": " << trip->message << "\n";
+    if (last_good) {
+      std::cerr << "last good state (t = " << num(last_good->time()) << " s): "
+                << (req.out_dir / "checkpoints" / "last_good.ckpt").string() << "\n";
+    }
+    return {kExitWatchdog};
+  }
+  if (req.top && !req.quiet) {
+    std::printf("%s: %lld steps to t = %s s, %zu particles (%lld removed), %.2f s wall, %.3g M particle-steps/s, "
+                "%.3g x real time -> %s\n",
+                scene.name.c_str(), static_cast<long long>(sim.steps() - steps0), num(sim.time()).c_str(),
+                sim.state().size(), static_cast<long long>(removed_total), wall,
+                wall > 0 ? particle_steps / wall / 1e6 : 0.0, wall > 0 ? simulated / wall : 0.0,
+                req.out_dir.string().c_str());
+  }
+  return {kExitDone};
+}
+
+}  // namespace
+
+int run_command(const RunOptions& options) {
+  ScenePlan plan;
+  RunRequest req;
+  try {
+    plan = plan_scene(options.scene_file, options.overrides);
+    const Scene& scene = plan.scene();
+    req.plan = &plan;
+    req.index = plan.chain.size() - 1;
+    req.out_dir = options.output_dir.empty() ? fs::path("out") / scene.name : fs::path(options.output_dir);
+    req.cache_dir = options.cache_dir.empty() ? fs::path("out") / ".cache" : fs::path(options.cache_dir);
+    req.end = scene.time.end;
+    req.quiet = options.quiet;
+    const double start = scene.start ? scene.start->at : 0.0;
+    if (options.until) {
+      if (!(*options.until > start)) {
+        throw SceneError(options.scene_file, "--until", "a time after the start (" + num(start) + " s)",
+                         num(*options.until) + " s");
+      }
+      req.end = *options.until;
+    }
+    if (!options.resume.empty()) {
+      Checkpoint c;
+      try {
+        c = read_checkpoint(options.resume);
+      } catch (const std::exception& e) {
+        throw SceneError(options.resume, "--resume", "a readable debrisbox checkpoint", e.what());
+      }
+      if (c.scene_hash != plan.hash()) {
+        throw SceneError(options.resume, "--resume",
+                         "a checkpoint of this scene (hash " + plan.hash() + ", program " + kVersion + ")",
+                         "a checkpoint of scene " + c.scene_name + " (hash " + c.scene_hash + ", program " +
+                             c.program_version + ")");
+      }
+      if (!(req.end > c.time())) {
+        throw SceneError(options.resume, "--resume", "a checkpoint before the end time " + num(req.end) + " s",
+                         "t = " + num(c.time()) + " s");
+      }
+      req.resume = std::move(c);
+    }
+  } catch (const SceneError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  return run_one(req).status;
+}
+
+}  // namespace debrisbox

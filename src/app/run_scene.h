@@ -1,0 +1,28 @@
+// `debrisbox SCENE.json`: plan the chain, obtain the starting state (fresh, resumed, or a prerequisite's
+// cached checkpoint), run to the end with the observers, and write series, checkpoints and summary.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scene/load_scene.h"
+
+namespace debrisbox {
+
+enum ExitStatus : int { kExitDone = 0, kExitBadInput = 2, kExitWatchdog = 3 };
+
+struct RunOptions {
+  std::string scene_file;
+  std::vector<Override> overrides;
+  std::string output_dir;        // empty: out/<scene name>
+  std::string cache_dir;         // empty: out/.cache
+  std::optional<double> until;   // stop at this simulated time instead of /time/end
+  std::string resume;            // checkpoint of this same scene to continue from
+  bool quiet = false;
+};
+
+// Runs and returns the exit status; prints errors to stderr.
+int run_command(const RunOptions& options);
+
+}  // namespace debrisbox

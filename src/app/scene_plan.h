@@ -1,0 +1,36 @@
+// Everything a run needs to know before any work starts: the chain of scenes it depends on
+// (start.from), their content hashes (cache keys), the root's initial particles and the step check.
+// Building a plan validates the whole chain, so bad input is refused with exit status 2 up front.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "model/particle_state.h"
+#include "scene/load_scene.h"
+#include "scene/scene.h"
+#include "sim/model_terms.h"
+
+namespace debrisbox {
+
+struct ScenePlan {
+  std::vector<Scene> chain;          // chain.front(): the root (no start); chain.back(): the scene asked for
+  std::vector<std::string> hashes;   // per scene: hex16 of version + its content + its prerequisite's hash
+  ParticleState root_state;          // the root's initial particles
+  std::vector<StepLimit> limits;     // per scene
+
+  const Scene& scene() const { return chain.back(); }
+  const std::string& hash() const { return hashes.back(); }
+};
+
+// Loads `file` with `overrides` (its prerequisites are loaded as their files say, without overrides),
+// builds the root's particles and checks every scene's time step. Throws SceneError.
+ScenePlan plan_scene(const std::string& file, const std::vector<Override>& overrides);
+
+// The particles a scene defines itself (list, then generator), masses set.
+ParticleState initial_state(const Scene& scene);
+
+// Smallest mobile mass of a state (kg); +inf when there is none.
+double smallest_mass(const ParticleState& s);
+
+}  // namespace debrisbox

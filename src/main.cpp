@@ -1,0 +1,82 @@
+// debrisbox: Distinct Element simulation of debris flows and dry rock avalanches on top of Box2D.
+// CLI11 fills the options; one call runs each command.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "app/bench.h"
+#include "app/check_scene.h"
+#include "app/run_scene.h"
+#include "scene/scene_error.h"
+#include "version.h"
+
+using namespace debrisbox;
+
+namespace {
+
+std::vector<Override> parse_overrides(const std::vector<std::string>& sets) {
+  std::vector<Override> out;
+  for (const std::string& s : sets) out.push_back(parse_override(s));
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"debrisbox: distinct element simulation of debris flows and dry rock avalanches"};
+  app.set_version_flag("--version", std::string("debrisbox ") + kVersion);
+  app.require_subcommand(0, 1);
+
+  RunOptions run;
+  std::vector<std::string> sets;
+  app.add_option("scene", run.scene_file, "scene file (JSON) to run")->check(CLI::ExistingFile);
+  app.add_option("-o,--output", run.output_dir, "output folder (default out/<scene name>/)");
+  app.add_option("--set", sets, "override a scene value: /json/pointer=value (repeatable)");
+  app.add_option("--until", run.until, "stop at this simulated time (s) instead of /time/end");
+  app.add_option("--resume", run.resume, "continue this scene from one of its checkpoints");
+  app.add_option("--cache", run.cache_dir, "folder for cached prerequisite states (default out/.cache/)");
+  app.add_flag("-q,--quiet", run.quiet, "no progress line and no closing line");
+
+  CLI::App* check = app.add_subcommand("check", "validate a scene and print what will be simulated");
+  std::string check_file;
+  std::vector<std::string> check_sets;
+  check->add_option("scene", check_file, "scene file (JSON)")->required()->check(CLI::ExistingFile);
+  check->add_option("--set", check_sets, "override a scene value: /json/pointer=value (repeatable)");
+
+  CLI::App* bench = app.add_subcommand("bench", "measure particle-steps per second on standard cases");
+  BenchOptions bench_options;
+  bench->add_option("--sizes", bench_options.sizes, "particle counts (default 1000 10000 100000)");
+  bench->add_option("--seconds", bench_options.min_seconds, "minimum measured wall time per case (s)");
+  bench->add_option("--csv", bench_options.csv, "also write the results to this CSV file");
+  bench->add_option("--case", bench_options.cases, "cases to run: collapse, pile (default both)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitBadInput;
+  }
+
+  try {
+    if (*check) return check_command(check_file, parse_overrides(check_sets));
+    if (*bench) return bench_command(bench_options);
+    if (run.scene_file.empty()) {
+      std::cerr << app.help();
+      return kExitBadInput;
+    }
+    run.overrides = parse_overrides(sets);
+    return run_command(run);
+  } catch (const SceneError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}
