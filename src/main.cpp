@@ -47,6 +47,7 @@ int main(int argc, char** argv) {
   BenchOptions bench_options;
   bench->add_option("--sizes", bench_options.sizes, "particle counts (default 1000 10000 100000)");
   bench->add_option("--seconds", bench_options.min_seconds, "minimum measured wall time per case (s)");
+  bench->add_option("--steps", bench_options.steps, "measure exactly this many steps per case (for callgrind)");
   bench->add_option("--csv", bench_options.csv, "also write the results to this CSV file");
   bench->add_option("--case", bench_options.cases, "cases to run: collapse, pile (default both)");
 

@@ -102,7 +102,8 @@ struct BenchResult {
   std::int64_t steps = 0;
 };
 
-BenchResult measure(const std::string& name, Simulation& sim, double min_seconds, std::int64_t warmup) {
+BenchResult measure(const std::string& name, Simulation& sim, double min_seconds, int fixed_steps,
+                    std::int64_t warmup) {
   for (std::int64_t k = 0; k < warmup; ++k) sim.step();
   BenchResult r;
   r.name = name;
@@ -112,7 +113,7 @@ BenchResult measure(const std::string& name, Simulation& sim, double min_seconds
   const auto t0 = Clock::now();
   double elapsed = 0.0;
   std::int64_t steps = 0;
-  while (elapsed < min_seconds || steps < 100) {
+  while (fixed_steps > 0 ? steps < fixed_steps : (elapsed < min_seconds || steps < 100)) {
     for (int k = 0; k < 50; ++k) sim.step();
     steps += 50;
     elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -156,14 +157,14 @@ int bench_command(const BenchOptions& options) {
     const BenchSetup b = settle_box(n);
     if (wants("pile")) {
       Simulation sim(ModelTerms::from_scene(b.scene), build_wall_segments(b.scene.walls), {}, b.settled, 0.0, 0);
-      report(measure("pile", sim, options.min_seconds, 200));
+      report(measure("pile", sim, options.min_seconds, options.steps, 200));
     }
     if (wants("collapse")) {
       // Measured after 0.5 s of flow, when the front has spread and contacts are ~1.5 per particle.
       Simulation dry = collapse(b, false);
-      report(measure("collapse", dry, options.min_seconds, 2000));
+      report(measure("collapse", dry, options.min_seconds, options.steps, 2000));
       Simulation wet = collapse(b, true);
-      report(measure("collapse+water", wet, options.min_seconds, 2000));
+      report(measure("collapse+water", wet, options.min_seconds, options.steps, 2000));
     }
   }
   if (!options.csv.empty()) {

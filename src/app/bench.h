@@ -11,6 +11,7 @@ struct BenchOptions {
   std::vector<int> sizes{1000, 10000, 100000};
   std::vector<std::string> cases{"collapse", "pile"};
   double min_seconds = 2.0;  // measured wall time per case at least
+  int steps = 0;             // > 0: measure exactly this many steps (for instruction counts under callgrind)
   std::string csv;
 };
 

@@ -78,7 +78,13 @@ ScenePlan plan_scene(const std::string& file, const std::vector<Override>& overr
                          "\"" + start.from + "\", which is already in the chain");
       }
     }
-    reversed.push_back(load_scene(start.path));
+    Scene prereq = load_scene(start.path);
+    if (start.at > prereq.time.end) {
+      throw SceneError(reversed.back().file, "/start/at",
+                       "a time within " + start.from + "'s run (<= its /time/end = " + num(prereq.time.end) + " s)",
+                       num(start.at) + " s");
+    }
+    reversed.push_back(std::move(prereq));
   }
   plan.chain.assign(reversed.rbegin(), reversed.rend());
   std::string previous;

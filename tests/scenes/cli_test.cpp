@@ -199,6 +199,10 @@ TEST(Cli, StartFromRunsThePrerequisiteOnceThenReusesItsCachedState) {
   const auto summary = nlohmann::json::parse(slurp(dir / "out/second/summary.json"));
   EXPECT_EQ(summary["time"]["from"], 1.0);
   EXPECT_EQ(summary["particles"]["count"], 80);
+  // A start time beyond the prerequisite's own end is refused up front.
+  const auto late = run_cli(dir, "second.json --set /start/at=3 --set /time/end=4");
+  EXPECT_EQ(late.status, 2);
+  EXPECT_NE(late.err.find("second.json: /start/at"), std::string::npos) << late.err;
   // Changing the prerequisite changes the key: it runs again.
   spit(dir / "first.json", small_box(R"(, "damping": {"translational": 10})"));
   const auto c = run_cli(dir, "second.json -o third");
