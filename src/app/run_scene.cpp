@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/series.h"
+#include "analysis/wall_probe.h"
 #include "app/progress.h"
 #include "app/scene_plan.h"
 #include "io/atomic_file.h"
@@ -32,8 +33,7 @@ struct RunRequest {
   fs::path cache_dir;
   double end = 0.0;                   // s
   std::optional<Checkpoint> resume;   // continue this scene from here
-  double extra_checkpoint = -1.0;     // also write a checkpoint at this time (for the cache) ...
-  fs::path extra_checkpoint_file;     // ... to this file
+  fs::path final_copy;                // also write the final state here (a prerequisite's cache entry)
   bool quiet = false;
   bool top = true;                    // the scene asked for (not a prerequisite)
 };
@@ -78,7 +78,8 @@ std::string provenance(const ScenePlan& plan, std::size_t index) {
 fs::path prerequisite_checkpoint_file(const ScenePlan& plan, std::size_t index, const fs::path& cache_dir) {
   const Scene& scene = plan.chain[index];
   const Scene& prereq = plan.chain[index - 1];
-  return cache_dir / (prereq.name + "-" + plan.hashes[index - 1] + "-" + checkpoint_name(scene.start->at));
+  const std::string when = scene.start->at_end ? std::string("end.ckpt") : checkpoint_name(scene.start->at);
+  return cache_dir / (prereq.name + "-" + plan.hashes[index - 1] + "-" + when);
 }
 
 RunOutcome run_one(const RunRequest& req);
@@ -104,16 +105,16 @@ std::optional<Checkpoint> prerequisite_state(const RunRequest& req, int& status)
     }
   }
   if (!req.quiet) {
-    std::cerr << "running the prerequisite " << prereq.file << " to t = " << num(scene.start->at) << " s\n";
+    std::cerr << "running the prerequisite " << prereq.file << " to "
+              << (scene.start->at_end ? std::string("its end") : "t = " + num(scene.start->at) + " s") << "\n";
   }
   RunRequest pre;
   pre.plan = req.plan;
   pre.index = req.index - 1;
   pre.out_dir = req.cache_dir / (prereq.name + "-" + plan.hashes[req.index - 1]);
   pre.cache_dir = req.cache_dir;
-  pre.end = scene.start->at;
-  pre.extra_checkpoint = scene.start->at;
-  pre.extra_checkpoint_file = file;
+  pre.end = scene.start->at_end ? prereq.time.end : scene.start->at;
+  pre.final_copy = file;
   pre.quiet = req.quiet;
   pre.top = false;
   const RunOutcome out = run_one(pre);
@@ -169,7 +170,7 @@ RunOutcome run_one(const RunRequest& req) {
     std::optional<Checkpoint> c = prerequisite_state(req, status);
     if (!c) return {status};
     state = checkpoint_state(*c, scene.density);
-    time_origin = c->time();
+    time_origin = scene.start->clock ? *scene.start->clock : c->time();
     removed0 = c->removed;
     pair_hist = c->pairs;  // wall histories belong to the prerequisite's geometry: dropped
   } else {
@@ -190,11 +191,13 @@ RunOutcome run_one(const RunRequest& req) {
     const std::int64_t k = std::llround((t - time_origin) / dt);
     if (k > steps0 && k <= end_steps) checkpoint_at.emplace_back(k, req.out_dir / "checkpoints" / checkpoint_name(t));
   }
-  if (req.extra_checkpoint >= 0.0) {
-    checkpoint_at.emplace_back(std::llround((req.extra_checkpoint - time_origin) / dt), req.extra_checkpoint_file);
-  }
 
   const std::string prov = provenance(plan, req.index);
+  const Vec2d push = scene.analysis ? scene.analysis->flow_direction : scene.output.front_direction;
+  std::vector<WallProbe> probes;
+  for (std::size_t w = 0; w < scene.walls.size(); ++w) {
+    if (scene.walls[w].record_forces) probes.emplace_back(scene, sim, w, push);
+  }
   std::int64_t removed_total = removed0;
   const auto write_series = [&] {
     if (scene.output.series) write_file_atomically(req.out_dir / "series.csv", series.csv(prov));
@@ -207,12 +210,15 @@ RunOutcome run_one(const RunRequest& req) {
 
   const auto wall_start = std::chrono::steady_clock::now();
   std::int64_t alive = sim.alive_count();
+  const auto fixed_count = static_cast<std::int64_t>(
+      std::count(sim.state().fixed.begin(), sim.state().fixed.end(), std::uint8_t{1}));
   double particle_steps = 0.0;
   Progress progress(scene.name, sim.time(), time_origin + static_cast<double>(end_steps) * dt,
                     !req.quiet && stderr_is_terminal());
 
   std::optional<WatchdogTrip> trip;
   std::optional<Checkpoint> last_good;
+  bool stopped = false;  // the scene's /stop condition was met
   const auto observe = [&](bool force_row) {
     const std::int64_t k = sim.steps();
     const bool row = force_row || k % out_every == 0 || k == end_steps;
@@ -227,8 +233,13 @@ RunOutcome run_one(const RunRequest& req) {
       if (trip) return;
     }
     if (row) {
+      for (WallProbe& p : probes) p.row(sim.time());
       series.add(measure_series_row(sim, scene.output.front_direction));
       last_good = snapshot();
+      if (scene.stop && sim.time() >= scene.stop->after - 0.5 * dt) {
+        const double mobile = static_cast<double>(std::max<std::int64_t>(1, alive - fixed_count));
+        stopped = series.last().kinetic_energy / mobile < scene.stop->kinetic_energy_per_particle;
+      }
     }
     for (const auto& [step, path] : checkpoint_at) {
       if (step == k) write_checkpoint(path, last_good && last_good->steps == k ? *last_good : snapshot());
@@ -237,8 +248,9 @@ RunOutcome run_one(const RunRequest& req) {
 
   fs::create_directories(req.out_dir);
   if (!req.resume) observe(true);
-  while (!trip && sim.steps() < end_steps) {
+  while (!trip && !stopped && sim.steps() < end_steps) {
     sim.step();
+    for (WallProbe& p : probes) p.accumulate(sim);
     particle_steps += static_cast<double>(alive);
     observe(false);
     progress.update(sim.time(), sim.steps() - steps0, particle_steps);
@@ -247,7 +259,12 @@ RunOutcome run_one(const RunRequest& req) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
   write_series();
-  if (!trip) write_checkpoint(req.out_dir / "checkpoints" / "final.ckpt", snapshot());
+  for (const WallProbe& p : probes) p.write(req.out_dir.string(), prov);
+  if (!trip) {
+    const Checkpoint final_state = snapshot();
+    write_checkpoint(req.out_dir / "checkpoints" / "final.ckpt", final_state);
+    if (!req.final_copy.empty()) write_checkpoint(req.final_copy, final_state);
+  }
   if (trip && last_good) write_checkpoint(req.out_dir / "checkpoints" / "last_good.ckpt", *last_good);
 
   const double simulated = sim.time() - (time_origin + static_cast<double>(steps0) * dt);
@@ -265,6 +282,7 @@ RunOutcome run_one(const RunRequest& req) {
                      {"from", time_origin + static_cast<double>(steps0) * dt},
                      {"to", sim.time()}};
   summary["steps"] = sim.steps() - steps0;
+  summary["stopped_by"] = stopped ? "stop condition" : trip ? "watchdog" : "end time";
   summary["wall_time_s"] = wall;
   summary["particle_steps_per_s"] = wall > 0.0 ? particle_steps / wall : 0.0;
   summary["real_time_factor"] = wall > 0.0 ? simulated / wall : 0.0;
@@ -287,6 +305,15 @@ RunOutcome run_one(const RunRequest& req) {
     summary["final"] = {{"kinetic_energy", r.kinetic_energy}, {"mean_speed", r.mean_speed},
                         {"max_speed", r.max_speed},        {"front", r.front},
                         {"contacts", r.contacts},          {"max_overlap_ratio", r.max_overlap_ratio}};
+  }
+  for (const WallProbe& p : probes) {
+    const WallProbeSummary w = p.summary();
+    summary["walls"][w.wall] = {{"impact_time", w.impact_time},
+                                {"peak_normal_force_N_per_m", w.peak_normal_force},
+                                {"peak_time", w.peak_time},
+                                {"peak_moment_Nm_per_m", w.peak_moment},
+                                {"mean_normal_force_after_impact_N_per_m", w.mean_normal_force_after_impact},
+                                {"mean_moment_after_impact_Nm_per_m", w.mean_moment_after_impact}};
   }
   summary["settings"] = nlohmann::json::parse(scene.canonical_json);
   write_file_atomically(req.out_dir / "summary.json", summary.dump(2) + "\n");

@@ -79,7 +79,7 @@ ScenePlan plan_scene(const std::string& file, const std::vector<Override>& overr
       }
     }
     Scene prereq = load_scene(start.path);
-    if (start.at > prereq.time.end) {
+    if (!start.at_end && start.at > prereq.time.end) {
       throw SceneError(reversed.back().file, "/start/at",
                        "a time within " + start.from + "'s run (<= its /time/end = " + num(prereq.time.end) + " s)",
                        num(start.at) + " s");

@@ -243,6 +243,30 @@ void apply_override(json& root, const Override& o, const std::string& file) {
   }
 }
 
+// ---- small readers shared by several blocks --------------------------------------------------------
+
+// A non-zero [x, y], stored normalised.
+Vec2d unit_vector(const JsonReader& o, std::string_view key, Vec2d fallback) {
+  const Vec2d d = o.vec2_or(key, fallback);
+  if (d.x == 0.0 && d.y == 0.0) o.child(key).fail("a non-zero vector [x, y]");
+  const double scale = std::max(std::abs(d.x), std::abs(d.y));  // avoids overflow in the norm
+  const double nx = d.x / scale, ny = d.y / scale;
+  const double len = std::sqrt(nx * nx + ny * ny);
+  return Vec2d{nx / len, ny / len};
+}
+
+// An array of strictly increasing times >= 0 (s).
+std::vector<double> increasing_times(const JsonReader& o, std::string_view key) {
+  std::vector<double> out;
+  for (const JsonReader& c : o.array_or_empty(key)) {
+    const double t = c.as_number(out.empty() ? NumberRule::non_negative()
+                                             : NumberRule::greater_than(out.back(), "the previous time"),
+                                 "s");
+    out.push_back(t);
+  }
+  return out;
+}
+
 // ---- overlap of explicit particles ----------------------------------------------------------------
 
 struct OverlapHit {
@@ -482,7 +506,7 @@ Scene build_scene(const json& root, const std::string& file) {
   json effective = json::object();
   JsonReader r(root, file, "", &effective);
   r.expect_object({"name", "description", "gravity", "material", "particles", "geometry", "contact", "water",
-                   "damping", "time", "start", "domain", "watchdog", "output"},
+                   "damping", "time", "start", "stop", "domain", "watchdog", "output", "analysis"},
                   "a JSON object at the top level");
 
   // Defaults come from the plain structs of scene.h, so that the two can never disagree.
@@ -580,10 +604,18 @@ Scene build_scene(const json& root, const std::string& file) {
   }
 
   if (r.has("start")) {
-    const JsonReader st = r.object("start", {"from", "at"}, "an object {\"from\": \"scene.json\", \"at\": t}");
+    const JsonReader st = r.object("start", {"from", "at", "clock"},
+                                   "an object {\"from\": \"scene.json\", \"at\": t or \"end\", \"clock\": t}");
     StartFrom sf;
     sf.from = st.string("from", true);
-    sf.at = st.number("at", NumberRule::non_negative(), "s");
+    const JsonReader at = st.child("at");
+    if (!at.is_missing() && at.value().is_string()) {
+      if (at.as_string() != "end") at.fail("a time >= 0 (s) or \"end\"");
+      sf.at_end = true;
+    } else {
+      sf.at = st.number("at", NumberRule::non_negative(), "s");
+    }
+    if (st.has("clock")) sf.clock = st.number("clock", NumberRule::non_negative(), "s");
     sf.path = (fs::path(file).parent_path() / fs::path(sf.from)).lexically_normal().string();
     std::error_code ec;
     if (!fs::is_regular_file(sf.path, ec)) {
@@ -591,6 +623,43 @@ Scene build_scene(const json& root, const std::string& file) {
                             json_quote(sf.from) + " -> " + json_quote(sf.path) + " does not exist");
     }
     s.start = sf;
+  }
+
+  if (r.has("stop")) {
+    const JsonReader st = r.object("stop", {"kinetic_energy_per_particle", "after"},
+                                   "an object {\"kinetic_energy_per_particle\": J/m, \"after\": t}");
+    StopCondition sc;
+    sc.kinetic_energy_per_particle = st.number("kinetic_energy_per_particle", NumberRule::positive(), "J/m");
+    sc.after = st.number_or("after", 0.0, NumberRule::non_negative(), "s");
+    s.stop = sc;
+  }
+
+  if (r.has("analysis")) {
+    const JsonReader a = r.object("analysis",
+                                  {"bed", "flow_direction", "profiles", "fields", "plain_start", "deposit_velocity",
+                                   "head_count", "radius_class_width", "wall_alpha"},
+                                  "an object {\"bed\": wall name, ...}");
+    AnalysisSettings an;
+    an.bed = a.string("bed", true);
+    an.flow_direction = unit_vector(a, "flow_direction", an.flow_direction);
+    if (a.has("profiles")) {
+      const JsonReader p = a.object("profiles", {"times", "half_width", "layers", "section"});
+      an.profile_times = increasing_times(p, "times");
+      an.profile_half_width = p.number_or("half_width", an.profile_half_width, NumberRule::positive(), "m");
+      an.profile_layers = static_cast<int>(p.integer_or("layers", an.profile_layers, IntRule::int_at_least(1)));
+      if (p.has("section")) an.profile_section = p.number("section", NumberRule::any(), "m");
+    }
+    if (a.has("fields")) {
+      const JsonReader f = a.object("fields", {"times"});
+      an.field_times = increasing_times(f, "times");
+    }
+    if (a.has("plain_start")) an.plain_start = a.number("plain_start", NumberRule::any(), "m");
+    an.deposit_velocity = a.number_or("deposit_velocity", an.deposit_velocity, NumberRule::positive(), "m/s");
+    an.head_count = static_cast<int>(a.integer_or("head_count", an.head_count, IntRule::int_at_least(2)));
+    an.radius_class_width =
+        a.number_or("radius_class_width", an.radius_class_width, NumberRule::positive(), "m");
+    an.wall_alpha = a.number_or("wall_alpha", an.wall_alpha, NumberRule::positive());
+    s.analysis = an;
   }
 
   if (r.has("domain")) {
@@ -627,12 +696,7 @@ Scene build_scene(const json& root, const std::string& file) {
       prev = t;
       first = false;
     }
-    const Vec2d d = o.vec2_or("front_direction", defaults.output.front_direction);
-    if (d.x == 0.0 && d.y == 0.0) o.child("front_direction").fail("a non-zero vector [x, y]");
-    const double scale = std::max(std::abs(d.x), std::abs(d.y));  // avoids overflow in the norm
-    const double nx = d.x / scale, ny = d.y / scale;
-    const double len = std::sqrt(nx * nx + ny * ny);
-    s.output.front_direction = Vec2d{nx / len, ny / len};
+    s.output.front_direction = unit_vector(o, "front_direction", defaults.output.front_direction);
   }
 
   // ---- cross-field rules ----
@@ -643,7 +707,21 @@ Scene build_scene(const json& root, const std::string& file) {
                      given ? JsonReader::show(root.at("time").at("output_interval"))
                            : "nothing (the default " + format_number(kDefaultOutputInterval) + " is less than time.dt)");
   }
-  if (s.start && !(s.start->at < s.time.end)) {
+  if (s.analysis) {
+    bool found = false;
+    for (const Wall& w : s.walls) found = found || w.name == s.analysis->bed;
+    if (!found) {
+      std::string names;
+      for (const Wall& w : s.walls) names += (names.empty() ? "" : ", ") + json_quote(w.name);
+      throw SceneError(file, "/analysis/bed", "the name of a wall of /geometry/walls (" + names + ")",
+                       json_quote(s.analysis->bed));
+    }
+  }
+  if (s.start && s.start->clock && !(*s.start->clock < s.time.end)) {
+    throw SceneError(file, "/start/clock", "a number >= 0 and < time.end = " + format_number(s.time.end) + " (s)",
+                     JsonReader::show(root.at("start").at("clock")));
+  }
+  if (s.start && !s.start->at_end && !s.start->clock && !(s.start->at < s.time.end)) {
     throw SceneError(file, "/start/at", "a number >= 0 and < time.end = " + format_number(s.time.end) + " (s)",
                      JsonReader::show(root.at("start").at("at")));
   }

@@ -93,11 +93,36 @@ struct TimeSettings {
   bool allow_unstable_dt = false;  // skip the critical-step refusal (for testing the watchdog only)
 };
 
-// Continue another scene's state at time `at`, with this scene's own geometry and model.
+// Continue another scene's state at time `at` (or at its end), with this scene's own geometry and model.
 struct StartFrom {
   std::string from;   // path as written in the scene
   std::string path;   // resolved against the directory of this scene file
-  double at = 0.0;    // s
+  double at = 0.0;    // s; unused when at_end
+  bool at_end = false;  // "at": "end": the prerequisite's final state (its /time/end or its /stop)
+  std::optional<double> clock;  // s, simulated time given to the start state (default: the prerequisite's time)
+};
+
+// Stop before /time/end once the mean kinetic energy per mobile particle has fallen below a threshold
+// (checked at output times from `after` on), e.g. the end of a compaction.
+struct StopCondition {
+  double kinetic_energy_per_particle = 0.0;  // J per metre of depth
+  double after = 0.0;                        // s
+};
+
+// What the paper's analyses need to know about a scene (analysis block). Absent block = none computed.
+struct AnalysisSettings {
+  std::string bed;                     // wall whose polyline is the bed (heights above it); required
+  Vec2d flow_direction{1.0, 0.0};      // unit vector along the flow (default /output/front_direction)
+  std::vector<double> profile_times;   // s, velocity profiles in a cross section (Figs 5, 6, 22)
+  double profile_half_width = 5.0;     // m, half width of the cross section along the flow
+  int profile_layers = 8;              // layers from the bed to the surface
+  std::optional<double> profile_section;  // s of the section along the flow; absent: the flow's centroid
+  std::vector<double> field_times;     // s, per-particle velocity fields (Figs 7-11, 20, 21, 25)
+  std::optional<double> plain_start;   // along-flow s where the plain begins: head sample of §5
+  double deposit_velocity = 0.1;       // m/s, the deposit is measured when the mean velocity falls below
+  int head_count = 100;                // particles nearest the head for the radius-by-rank line (Figs 27-31)
+  double radius_class_width = 0.05;    // m, radius classes of the passes analysis (Fig. 26)
+  double wall_alpha = 1.0;             // alpha of the design estimate F = alpha rho v^2 h per unit width
 };
 
 struct Domain {
@@ -131,6 +156,8 @@ struct Scene {
   std::optional<GlobalDamping> damping;
   TimeSettings time;
   std::optional<StartFrom> start;
+  std::optional<StopCondition> stop;
+  std::optional<AnalysisSettings> analysis;
   std::optional<Domain> domain;   // absent: bounding box of walls and particles, widened (see README)
   WatchdogSettings watchdog;
   OutputSettings output;

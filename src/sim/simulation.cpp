@@ -21,6 +21,15 @@ Simulation::Simulation(ModelTerms terms, std::vector<WallSegment> segments,
   any_record_ = std::any_of(record_segment_.begin(), record_segment_.end(), [](auto r) { return r != 0; });
   seg_fx_.assign(segments_.size(), 0.0);
   seg_fy_.assign(segments_.size(), 0.0);
+  seg_moment_.assign(segments_.size(), 0.0);
+  seg_base_x_.resize(segments_.size());
+  seg_base_y_.resize(segments_.size());
+  for (std::size_t k = 0; k < segments_.size(); ++k) {
+    std::size_t first = k;
+    while (first > 0 && segments_[first - 1].wall == segments_[k].wall) --first;
+    seg_base_x_[k] = segments_[first].ax;
+    seg_base_y_[k] = segments_[first].ay;
+  }
   fx_.assign(state_.size(), 0.0);
   fy_.assign(state_.size(), 0.0);
   torque_.assign(state_.size(), 0.0);
@@ -143,6 +152,7 @@ void Simulation::wall_forces() {
   if constexpr (kRecord) {
     std::fill(seg_fx_.begin(), seg_fx_.end(), 0.0);
     std::fill(seg_fy_.begin(), seg_fy_.end(), 0.0);
+    std::fill(seg_moment_.begin(), seg_moment_.end(), 0.0);
   }
   for (WallSlot& c : detector_.wall_pairs()) {
     const auto i = static_cast<std::size_t>(c.i);
@@ -193,6 +203,8 @@ void Simulation::wall_forces() {
     if constexpr (kRecord) {
       seg_fx_[k] += fxw;
       seg_fy_[k] += fyw;
+      const double cx = px + nx * li - seg_base_x_[k], cy = py + ny * li - seg_base_y_[k];
+      seg_moment_[k] += cx * fyw - cy * fxw;
     }
   }
 }

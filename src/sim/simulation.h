@@ -72,6 +72,9 @@ class Simulation {
   // Force on each wall segment from the last step (only for segments that record; zero otherwise).
   const std::vector<double>& segment_force_x() const { return seg_fx_; }
   const std::vector<double>& segment_force_y() const { return seg_fy_; }
+  // Moment of those forces about the base of each segment's wall (its polyline's first point), N·m/m,
+  // counter-clockwise positive, taken at the contact points.
+  const std::vector<double>& segment_moment() const { return seg_moment_; }
 
  private:
   template <bool kWater>
@@ -94,7 +97,8 @@ class Simulation {
   std::int64_t removed_ = 0;
   double reach_ = 0.0;  // water gap
   std::vector<double> fx_, fy_, torque_;
-  std::vector<double> seg_fx_, seg_fy_;
+  std::vector<double> seg_fx_, seg_fy_, seg_moment_;
+  std::vector<double> seg_base_x_, seg_base_y_;  // base point of each segment's wall
 };
 
 }  // namespace debrisbox

@@ -342,8 +342,8 @@ TEST(SceneErrors, UnknownKeyFarFromEveryKeyHasNoSuggestion) {
   EXPECT_EQ(e.json_path(), "/zebra");
   EXPECT_EQ(e.found(), R"(unknown key "zebra")");
   EXPECT_EQ(e.expected(),
-            "one of the keys: contact, damping, description, domain, geometry, gravity, material, name, output, "
-            "particles, start, time, watchdog, water");
+            "one of the keys: analysis, contact, damping, description, domain, geometry, gravity, material, name, "
+            "output, particles, start, stop, time, watchdog, water");
 }
 
 TEST(SceneErrors, UnknownKeyInListParticle) {

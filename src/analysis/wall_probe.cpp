@@ -1,0 +1,102 @@
+#include "analysis/wall_probe.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "io/atomic_file.h"
+
+namespace debrisbox {
+
+WallProbe::WallProbe(const Scene& scene, const Simulation& sim, std::size_t wall, Vec2d push)
+    : name_(scene.walls[wall].name), dt_(scene.time.dt) {
+  const std::vector<WallSegment>& segs = sim.segments();
+  for (std::size_t k = 0; k < segs.size(); ++k) {
+    if (static_cast<std::size_t>(segs[k].wall) != wall) continue;
+    segments_.push_back(k);
+    mid_x_.push_back(segs[k].ax + 0.5 * segs[k].length * segs[k].ux);
+    mid_y_.push_back(segs[k].ay + 0.5 * segs[k].length * segs[k].uy);
+  }
+  const Wall& w = scene.walls[wall];
+  base_ = w.points.front();
+  const Vec2d tip = w.points.back();
+  const double dx = tip.x - base_.x, dy = tip.y - base_.y;
+  height_ = std::hypot(dx, dy);
+  // Normal of the wall's base-to-tip direction, turned to face the way the flow pushes.
+  normal_ = Vec2d{-dy / height_, dx / height_};
+  if (normal_.x * push.x + normal_.y * push.y < 0.0) {
+    normal_ = Vec2d{-normal_.x, -normal_.y};
+    moment_sign_ = -1.0;  // so that a push along the normal gives a positive moment about the base
+  }
+  sum_fx_.assign(segments_.size(), 0.0);
+  sum_fy_.assign(segments_.size(), 0.0);
+  summary_.wall = name_;
+  totals_csv_ = "time_s,normal_force_mean_N_per_m,normal_force_peak_N_per_m,moment_mean_Nm_per_m,"
+                "moment_peak_Nm_per_m\n";
+  elements_csv_ = "time_s,element,x_m,y_m,fx_mean_N_per_m,fy_mean_N_per_m,normal_mean_N_per_m\n";
+}
+
+void WallProbe::accumulate(const Simulation& sim) {
+  const std::vector<double>& fx = sim.segment_force_x();
+  const std::vector<double>& fy = sim.segment_force_y();
+  const std::vector<double>& mz = sim.segment_moment();
+  double fn = 0.0, m = 0.0;
+  for (std::size_t e = 0; e < segments_.size(); ++e) {
+    const std::size_t k = segments_[e];
+    sum_fx_[e] += fx[k];
+    sum_fy_[e] += fy[k];
+    fn += fx[k] * normal_.x + fy[k] * normal_.y;
+    m += moment_sign_ * mz[k];
+  }
+  sum_normal_ += fn;
+  sum_moment_ += m;
+  max_normal_ = std::max(max_normal_, fn);
+  max_moment_ = std::max(max_moment_, std::abs(m));
+  ++steps_;
+  const double t = sim.time();
+  if (summary_.impact_time < 0.0 && (fn != 0.0 || m != 0.0)) summary_.impact_time = t;
+  if (summary_.impact_time >= 0.0) {
+    ++steps_after_impact_;
+    total_normal_after_ += fn;
+    total_moment_after_ += m;
+  }
+  if (fn > summary_.peak_normal_force) {
+    summary_.peak_normal_force = fn;
+    summary_.peak_time = t;
+  }
+  summary_.peak_moment = std::max(summary_.peak_moment, std::abs(m));
+}
+
+void WallProbe::row(double time) {
+  const double n = steps_ > 0 ? static_cast<double>(steps_) : 1.0;
+  char line[256];
+  std::snprintf(line, sizeof line, "%.6f,%.9g,%.9g,%.9g,%.9g\n", time, sum_normal_ / n, max_normal_, sum_moment_ / n,
+                max_moment_);
+  totals_csv_ += line;
+  for (std::size_t e = 0; e < segments_.size(); ++e) {
+    const double fx = sum_fx_[e] / n, fy = sum_fy_[e] / n;
+    std::snprintf(line, sizeof line, "%.6f,%zu,%.6g,%.6g,%.9g,%.9g,%.9g\n", time, e, mid_x_[e], mid_y_[e], fx, fy,
+                  fx * normal_.x + fy * normal_.y);
+    elements_csv_ += line;
+    sum_fx_[e] = sum_fy_[e] = 0.0;
+  }
+  sum_normal_ = sum_moment_ = max_normal_ = max_moment_ = 0.0;
+  steps_ = 0;
+  time_ = time;
+}
+
+WallProbeSummary WallProbe::summary() const {
+  WallProbeSummary s = summary_;
+  if (steps_after_impact_ > 0) {
+    s.mean_normal_force_after_impact = total_normal_after_ / static_cast<double>(steps_after_impact_);
+    s.mean_moment_after_impact = total_moment_after_ / static_cast<double>(steps_after_impact_);
+  }
+  return s;
+}
+
+void WallProbe::write(const std::string& dir, const std::string& provenance) const {
+  const std::string head = "# " + provenance + ", wall " + name_ + "\n";
+  write_file_atomically(dir + "/wall_" + name_ + ".csv", head + totals_csv_);
+  write_file_atomically(dir + "/wall_" + name_ + "_elements.csv", head + elements_csv_);
+}
+
+}  // namespace debrisbox

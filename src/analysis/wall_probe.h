@@ -1,0 +1,61 @@
+// Wall probes (paper Figs 15-18): the force on every element of a wall that records forces, its total
+// normal force and its bending moment about the wall's base.
+//
+// Contact forces on a wall are a train of short pulses, so sampling them at output times would alias.
+// The probe accumulates every step: each output row holds the mean over the interval (impulse / time) and
+// the largest per-step value within it.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "scene/scene.h"
+#include "sim/simulation.h"
+
+namespace debrisbox {
+
+struct WallProbeSummary {
+  std::string wall;
+  double impact_time = -1.0;      // s, first step with a force on the wall (-1: never touched)
+  double peak_normal_force = 0.0; // N/m, largest per-step total normal force
+  double peak_time = 0.0;         // s
+  double peak_moment = 0.0;       // N·m/m, largest per-step |moment| about the base
+  double mean_normal_force_after_impact = 0.0;  // N/m, time average from the impact to the end
+  double mean_moment_after_impact = 0.0;        // N·m/m
+};
+
+class WallProbe {
+ public:
+  // `wall` indexes scene.walls; `push_direction` orients the wall's normal (the flow pushes along it).
+  WallProbe(const Scene& scene, const Simulation& sim, std::size_t wall, Vec2d push_direction);
+
+  void accumulate(const Simulation& sim);  // every step
+  void row(double time);                   // at each output time: closes the interval
+  void write(const std::string& dir, const std::string& provenance) const;
+  WallProbeSummary summary() const;
+  const std::string& name() const { return name_; }
+  Vec2d normal() const { return normal_; }
+  Vec2d base() const { return base_; }
+  double height() const { return height_; }
+
+ private:
+  std::string name_;
+  std::vector<std::size_t> segments_;  // simulation segment indices of this wall
+  std::vector<double> mid_x_, mid_y_;
+  Vec2d normal_, base_;
+  double height_ = 0.0;  // m, extent of the wall along its own direction
+  double moment_sign_ = 1.0;
+  double dt_ = 0.0;
+  // Current interval.
+  std::vector<double> sum_fx_, sum_fy_;
+  double sum_normal_ = 0.0, sum_moment_ = 0.0, max_normal_ = 0.0, max_moment_ = 0.0;
+  std::int64_t steps_ = 0;
+  double time_ = 0.0;
+  // Whole run.
+  std::int64_t steps_after_impact_ = 0;
+  double total_normal_after_ = 0.0, total_moment_after_ = 0.0;
+  WallProbeSummary summary_;
+  std::string totals_csv_, elements_csv_;
+};
+
+}  // namespace debrisbox
