@@ -8,6 +8,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "analysis/flow_analyses.h"
 #include "analysis/series.h"
 #include "analysis/wall_probe.h"
 #include "app/progress.h"
@@ -194,6 +195,16 @@ RunOutcome run_one(const RunRequest& req) {
 
   const std::string prov = provenance(plan, req.index);
   const Vec2d push = scene.analysis ? scene.analysis->flow_direction : scene.output.front_direction;
+  std::optional<FlowAnalyses> analyses;
+  if (scene.analysis) {
+    // Segregation is measured from the assembly at its release: the state the chain's first continued
+    // scene started from (for a scene that starts nothing, its own start).
+    ParticleState reference = sim.state();
+    if (req.index >= 1) {
+      reference = checkpoint_state(read_checkpoint(prerequisite_checkpoint_file(plan, 1, req.cache_dir)), scene.density);
+    }
+    analyses.emplace(scene, std::move(reference));
+  }
   std::vector<WallProbe> probes;
   for (std::size_t w = 0; w < scene.walls.size(); ++w) {
     if (scene.walls[w].record_forces) probes.emplace_back(scene, sim, w, push);
@@ -233,7 +244,11 @@ RunOutcome run_one(const RunRequest& req) {
       if (trip) return;
     }
     if (row) {
-      for (WallProbe& p : probes) p.row(sim.time());
+      for (WallProbe& p : probes) {
+        p.row(sim.time());
+        if (analyses && p.summary().impact_time >= 0.0) analyses->estimate_wall_load(sim, p.name(), p.base(), p.normal());
+      }
+      if (analyses) analyses->row(sim);
       series.add(measure_series_row(sim, scene.output.front_direction));
       last_good = snapshot();
       if (scene.stop && sim.time() >= scene.stop->after - 0.5 * dt) {
@@ -306,6 +321,7 @@ RunOutcome run_one(const RunRequest& req) {
                         {"max_speed", r.max_speed},        {"front", r.front},
                         {"contacts", r.contacts},          {"max_overlap_ratio", r.max_overlap_ratio}};
   }
+  if (analyses) analyses->write(sim, req.out_dir.string(), prov, summary);
   for (const WallProbe& p : probes) {
     const WallProbeSummary w = p.summary();
     summary["walls"][w.wall] = {{"impact_time", w.impact_time},

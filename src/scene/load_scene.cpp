@@ -678,7 +678,7 @@ Scene build_scene(const json& root, const std::string& file) {
     const JsonReader w = r.object_or_empty("watchdog", {"max_overlap_ratio", "energy_tolerance", "check_every"});
     const WatchdogSettings& d = defaults.watchdog;
     s.watchdog.max_overlap_ratio = w.number_or("max_overlap_ratio", d.max_overlap_ratio,
-                                               NumberRule::interval(0.0, true, 1.0, false), "overlap / smaller radius");
+                                               NumberRule::interval(0.0, true, 2.0, false), "overlap / smaller radius");
     s.watchdog.energy_tolerance = w.number_or("energy_tolerance", d.energy_tolerance, NumberRule::positive());
     s.watchdog.check_every = static_cast<int>(w.integer_or("check_every", d.check_every, IntRule::int_at_least(1)));
   }

@@ -1,0 +1,171 @@
+#!/usr/bin/env python3
+"""Writes the paper's scenes (scenes/*.json) from one description of the geometry.
+
+The scene files are the source of truth and are committed; this script only keeps their shared
+numbers (the rough slope, the frame, the Table 1 law) in one place. Run it from the repository top:
+    python3 scenes/tools/make_paper_scenes.py
+
+Frame: the flow scenes use the slope's own frame. x runs down the mean 30-degree slope, y is normal
+to it, and gravity is tilted: g = 9.81 (sin 30, -cos 30). The compaction box stands upright in the
+same coordinates (gravity straight down its walls), so the compacted assembly lies on the slope's
+upstream end exactly where the flow scenes release it.
+"""
+import json
+import math
+import os
+
+G = 9.81
+THETA = math.radians(30.0)
+GRAVITY_SLOPE = [round(G * math.sin(THETA), 6), round(-G * math.cos(THETA), 6)]
+UP = (-math.sin(THETA), math.cos(THETA))        # world vertical, in the slope frame
+HORIZONTAL = (math.cos(THETA), math.sin(THETA))  # world horizontal (downstream), in the slope frame
+
+BOX_WIDTH = 30.0
+SLOPE_LENGTH = 1500.0
+
+TABLE1_PP = {"kn": 9.0e6, "ks": 3.0e6, "mu": 0.1, "eta_n": 2.0e3, "eta_s": 1.0e3}
+TABLE1_PW = {"kn": 9.0e6, "ks": 3.0e6, "mu": 0.1, "restitution": 0.05}
+# Table 1's Kn is soft for the speeds these flows reach: a 0.15 m disk meeting another at 40 m/s overlaps
+# by v sqrt(m/Kn) ~ 1.2 of its radius before it rebounds. The law is still well defined there (the
+# normal stays defined until the centres meet), so the paper scenes raise the watchdog's overlap limit.
+WATCHDOG = {"max_overlap_ratio": 1.8}
+
+WATER = {"density": 1500, "drag_coefficients": [
+    {"below_radius": 0.5, "cd": 0.70}, {"below_radius": 0.75, "cd": 0.66}, {"cd": 0.80}]}
+
+
+def rough_slope(stop_at=SLOPE_LENGTH):
+    """The bed, in the slope frame: an upstream back wall, a flat release zone under the compacted
+    assembly, then a bump every 60 m (rising 3 m over 8 m, falling back over 12 m), and flat again
+    after 600 m. The bumps are the 'rough up-and-down' of Fig. 3: on them the local world slope
+    goes from 9 degrees to 44 degrees."""
+    pts = [(0.0, 40.0), (0.0, 0.0), (60.0, 0.0)]
+    x = 60.0
+    while x + 60.0 <= 600.0 and x + 60.0 <= stop_at:
+        pts += [(x + 40.0, 0.0), (x + 48.0, 3.0), (x + 60.0, 0.0)]
+        x += 60.0
+    if stop_at > x:
+        pts.append((stop_at, 0.0))
+    return pts
+
+
+def bed_height(x):
+    pts = rough_slope()
+    for (x0, y0), (x1, y1) in zip(pts[1:], pts[2:]):
+        if x0 <= x <= x1 and x1 > x0:
+            return y0 + (y1 - y0) * (x - x0) / (x1 - x0)
+    raise ValueError(x)
+
+
+def points(pts):
+    return [[round(a, 6), round(b, 6)] for a, b in pts]
+
+
+def write(name, scene):
+    path = os.path.join(os.path.dirname(__file__), "..", name)
+    with open(path, "w") as f:
+        json.dump(scene, f, indent=2)
+        f.write("\n")
+
+
+compaction = {
+    "name": "compaction",
+    "description": "Fig. 2: 1000 disks with log-normal radii (median 0.3 m, sigma 0.3, 0.15 to 0.75 m) plus 5 "
+                   "boulders of radius 1 m, generated loose in a 30 m wide box and compacted under gravity "
+                   "(Table 1 law, with global damping to speed the compaction) until the mean kinetic energy "
+                   "falls below 1 J/m per particle. The box stands on the upstream end of the slope of the flow "
+                   "scenes (slope frame, x down the slope).",
+    "gravity": [0, -G],
+    "particles": {"generator": {
+        "region": {"min": [0, 0], "max": [BOX_WIDTH, 28]}, "count": 1000,
+        "median_radius": 0.3, "sigma": 0.3, "min_radius": 0.15, "max_radius": 0.75, "seed": 1984,
+        "boulders": {"count": 5, "radius": 1.0}}},
+    "geometry": {"walls": [{"name": "box", "points": [[0, 40], [0, 0], [BOX_WIDTH, 0], [BOX_WIDTH, 40]]}]},
+    "contact": {"particle_particle": TABLE1_PP, "particle_wall": TABLE1_PW},
+    "damping": {"translational": 5000, "rotational": 500},
+    "stop": {"kinetic_energy_per_particle": 1.0, "after": 2.0},
+    "time": {"dt": 2.5e-4, "end": 30.0, "output_interval": 0.05},
+}
+
+ANALYSIS_SLOPE = {
+    "bed": "slope",
+    "flow_direction": [1, 0],
+    "profiles": {"times": [4.5, 6.0, 7.0, 8.0, 10.5], "half_width": 5.0, "layers": 8},
+    "fields": {"times": [7.5, 13.0, 16.0, 19.5]},
+}
+
+
+def flow_scene(name, wet):
+    s = {
+        "name": name,
+        "description": ("Fig. 4(a): debris flow, the compacted assembly released on the rough 30-degree slope "
+                        "with the water drag of eqs. 3-4 (Table 1, CD by radius class)." if wet else
+                        "Fig. 4(b): dry rock avalanche, the compacted assembly released on the rough 30-degree "
+                        "slope, no water.") +
+                       " Slope frame: x down the mean slope, gravity tilted by 30 degrees; the bed is flat for "
+                       "60 m, then has a 3 m bump every 60 m up to 600 m (see scenes/tools/make_paper_scenes.py).",
+        "start": {"from": "compaction.json", "at": "end", "clock": 0.0},
+        "gravity": GRAVITY_SLOPE,
+        "geometry": {"walls": [{"name": "slope", "points": points(rough_slope())}]},
+        "contact": {"particle_particle": TABLE1_PP, "particle_wall": TABLE1_PW},
+        "time": {"dt": 2.5e-4, "end": 20.0, "output_interval": 0.05},
+        "domain": {"min": [-50, -200], "max": [SLOPE_LENGTH + 50, 400]},
+        "analysis": ANALYSIS_SLOPE,
+        "watchdog": WATCHDOG,
+        "output": {"checkpoints": [6.5, 13.0]},
+    }
+    if wet:
+        s["water"] = WATER
+    return s
+
+
+WALL_X = 210.0
+wall_base = (WALL_X, bed_height(WALL_X))
+wall_top = (wall_base[0] + 60.0 * UP[0], wall_base[1] + 60.0 * UP[1])
+wall_impact = {
+    "name": "wall_impact",
+    "description": "Figs 14-18: the debris flow's state at 6.5 s continued on the same slope with a 60 m "
+                   "vertical (world-vertical) check-dam wall at x = 210 m, made of 1 m wall elements whose "
+                   "forces are recorded, to 15 s.",
+    "start": {"from": "debris_flow.json", "at": 6.5},
+    "gravity": GRAVITY_SLOPE,
+    "geometry": {"walls": [
+        {"name": "slope", "points": points(rough_slope())},
+        {"name": "dam", "points": points([wall_base, wall_top]), "record_forces": True, "element_length": 1.0}]},
+    "contact": {"particle_particle": TABLE1_PP, "particle_wall": TABLE1_PW},
+    "water": WATER,
+    "time": {"dt": 2.5e-4, "end": 15.0, "output_interval": 0.05},
+    "domain": {"min": [-50, -200], "max": [SLOPE_LENGTH + 50, 400]},
+    "analysis": {"bed": "slope", "flow_direction": [1, 0], "fields": {"times": [7.0, 9.0, 11.0, 12.0, 15.0]}},
+    "watchdog": WATCHDOG,
+}
+
+KINK_X = 200.0
+kink = (KINK_X, bed_height(KINK_X))
+plain_end = (kink[0] + 400.0 * HORIZONTAL[0], kink[1] + 400.0 * HORIZONTAL[1])
+s_plain = kink[0] * HORIZONTAL[0] + kink[1] * HORIZONTAL[1]
+deposition = {
+    "name": "deposition",
+    "description": "Figs 19-25: the debris flow's state at 6.5 s continued on a horizontal plane that begins "
+                   "at x = 200 m of the slope, to 18 s. The head sample is the front two-thirds of the "
+                   "particles that have entered the plane (paper section 5).",
+    "start": {"from": "debris_flow.json", "at": 6.5},
+    "gravity": GRAVITY_SLOPE,
+    "geometry": {"walls": [{"name": "bed", "points": points(rough_slope(KINK_X) + [plain_end])}]},
+    "contact": {"particle_particle": TABLE1_PP, "particle_wall": TABLE1_PW},
+    "water": WATER,
+    "time": {"dt": 2.5e-4, "end": 18.0, "output_interval": 0.05},
+    "domain": {"min": [-50, -200], "max": [plain_end[0] + 50, plain_end[1] + 200]},
+    "analysis": {"bed": "bed", "flow_direction": [round(HORIZONTAL[0], 9), round(HORIZONTAL[1], 9)],
+                 "plain_start": round(s_plain, 6),
+                 "profiles": {"times": [8.5, 10.0, 11.5, 12.5, 13.5, 15.0, 17.0]},
+                 "fields": {"times": [8.5, 11.5, 18.0]},
+                 "deposit_velocity": 0.5},
+    "watchdog": WATCHDOG,
+}
+
+write("compaction.json", compaction)
+write("dry_avalanche.json", flow_scene("dry_avalanche", False))
+write("debris_flow.json", flow_scene("debris_flow", True))
+write("wall_impact.json", wall_impact)
+write("deposition.json", deposition)

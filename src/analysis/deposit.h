@@ -1,0 +1,36 @@
+// The deposit a debris flow leaves on the plain (paper §5, Fig 25: "The deposited particles
+// formed a mass that was 86.8 m long and of 10.7 m thick").
+//
+// Only the bulk counts: mobile particles that are not isolated in the sense of scattering.h
+// (a few grains thrown clear of the mass would otherwise stretch the length arbitrarily).
+//  - length = s_max - s_min, the along-flow extent of the bulk's disks, s = x·d, each disk
+//    spanning [s - r, s + r];
+//  - max_thickness = max over the bulk of z + r, the top of the highest disk above the bed.
+// d is the unit flow direction. With no bulk particle everything is 0.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "analysis/bed_geometry.h"
+#include "model/particle_state.h"
+#include "scene/scene.h"
+
+namespace debrisbox {
+
+struct Deposit {
+  double length = 0.0;         // m, s_max - s_min
+  double max_thickness = 0.0;  // m, max over the bulk of z + r
+  double s_min = 0.0;          // m, min over the bulk of s - r
+  double s_max = 0.0;          // m, max over the bulk of s + r
+  int count = 0;               // bulk particles
+};
+
+Deposit measure_deposit(const ParticleState& state, const Bed& bed, Vec2d d);
+
+// The same measure over the mobile particles with exclude[i] == 0 (exclude has state.size()
+// entries, e.g. from isolated_mask()), for callers that already hold the mask.
+Deposit measure_deposit(const ParticleState& state, const Bed& bed, Vec2d d,
+                        const std::vector<std::uint8_t>& exclude);
+
+}  // namespace debrisbox

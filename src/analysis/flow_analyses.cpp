@@ -1,0 +1,246 @@
+#include "analysis/flow_analyses.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "analysis/deposit.h"
+#include "analysis/head_sample.h"
+#include "analysis/scattering.h"
+#include "analysis/segregation.h"
+#include "analysis/velocity_roughness.h"
+#include "io/atomic_file.h"
+
+namespace debrisbox {
+
+namespace {
+
+std::vector<Vec2d> bed_polyline(const Scene& scene) {
+  for (const Wall& w : scene.walls) {
+    if (w.name == scene.analysis->bed) {
+      std::vector<Vec2d> p = w.points;
+      if (w.closed) p.push_back(w.points.front());
+      return p;
+    }
+  }
+  return {};
+}
+
+std::string fmt(const char* f, double a) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, a);
+  return b;
+}
+
+// The paper's deposit (section 5, Fig. 25), printed beside ours.
+constexpr double kPaperDepositLength = 86.8, kPaperDepositThickness = 10.7;
+
+}  // namespace
+
+FlowAnalyses::FlowAnalyses(const Scene& scene, ParticleState reference)
+    : settings_(*scene.analysis),
+      bed_(bed_polyline(scene)),
+      dt_(scene.time.dt),
+      rho_s_(scene.density),
+      reference_(std::move(reference)) {
+  if (scene.water) rho_w_ = scene.water->density;
+  mean_csv_ = "time_s,mean_speed_m_per_s,mean_flow_velocity_m_per_s";
+  if (settings_.plain_start) mean_csv_ += ",head_sample_count,head_sample_mean_velocity_m_per_s";
+  mean_csv_ += "\n";
+  metrics_csv_ = "time_s,isolated,isolated_fraction,max_height_above_bed_m,velocity_roughness\n";
+  profiles_csv_ = "time_s,s_center_m,layer,z_mid_m,u_mean_m_per_s,count,u_takahashi_m_per_s\n";
+  fits_csv_ = "time_s,s_center_m,depth_m,count,surface_velocity_m_per_s,mean_velocity_m_per_s,mean_to_surface,"
+              "takahashi_residual,solid_fraction\n";
+}
+
+bool FlowAnalyses::due(const std::vector<double>& times, std::size_t next, double t) const {
+  return next < times.size() && t >= times[next] - 0.5 * dt_;
+}
+
+void FlowAnalyses::row(const Simulation& sim) {
+  const ParticleState& s = sim.state();
+  const double t = sim.time();
+  const Vec2d d = settings_.flow_direction;
+  double speed = 0.0;
+  int mobile = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (!s.mobile(i)) continue;
+    speed += std::hypot(s.vx[i], s.vy[i]);
+    ++mobile;
+  }
+  const double mean_u = mean_flow_velocity(s, d);
+  char line[256];
+  std::snprintf(line, sizeof line, "%.6f,%.9g,%.9g", t, mobile ? speed / mobile : 0.0, mean_u);
+  mean_csv_ += line;
+  double deposit_velocity = mean_u;
+  if (settings_.plain_start) {
+    const std::vector<int> head = head_sample(s, d, *settings_.plain_start);
+    const double head_u = head.empty() ? 0.0 : mean_flow_velocity(s, d, head);
+    std::snprintf(line, sizeof line, ",%zu,%.9g", head.size(), head_u);
+    mean_csv_ += line;
+    // The deposition is judged on the head sample once it exists (paper Fig. 24).
+    if (!head.empty()) deposit_velocity = head_u;
+  }
+  mean_csv_ += "\n";
+  last_mean_velocity_ = deposit_velocity;
+
+  const Scattering sc = measure_scattering(s, bed_);
+  const VelocityRoughness vr = measure_velocity_roughness(s);
+  std::snprintf(line, sizeof line, "%.6f,%d,%.6g,%.6g,%.6g\n", t, sc.isolated, sc.isolated_fraction, sc.max_height,
+                vr.roughness);
+  metrics_csv_ += line;
+  max_isolated_ = std::max(max_isolated_, sc.isolated);
+  max_height_ = std::max(max_height_, sc.max_height);
+  if (vr.count > 0) {
+    roughness_sum_ += vr.roughness;
+    ++roughness_rows_;
+  }
+
+  while (due(settings_.profile_times, next_profile_, t)) {
+    record_profile(sim);
+    ++next_profile_;
+  }
+  while (due(settings_.field_times, next_field_, t)) {
+    record_field(sim);
+    ++next_field_;
+  }
+  if (!deposit_ && t > sim.time_origin() + 0.5 && std::abs(deposit_velocity) < settings_.deposit_velocity) {
+    const Deposit dep = measure_deposit(s, bed_, d);
+    deposit_ = nlohmann::json{{"time", t},
+                              {"length_m", dep.length},
+                              {"max_thickness_m", dep.max_thickness},
+                              {"count", dep.count},
+                              {"settled", true},
+                              {"paper_length_m", kPaperDepositLength},
+                              {"paper_max_thickness_m", kPaperDepositThickness}};
+  }
+}
+
+void FlowAnalyses::record_profile(const Simulation& sim) {
+  const ParticleState& s = sim.state();
+  const Vec2d d = settings_.flow_direction;
+  double center = 0.0;
+  if (settings_.profile_section) {
+    center = *settings_.profile_section;
+  } else if (settings_.plain_start) {
+    const std::vector<int> head = head_sample(s, d, *settings_.plain_start);
+    center = head.empty() ? flow_centroid_s(s, d, nullptr) : flow_centroid_s(s, d, &head);
+  } else {
+    center = flow_centroid_s(s, d, nullptr);
+  }
+  VelocityProfile p = velocity_profile(s, bed_, d, center, settings_.profile_half_width, settings_.profile_layers);
+  p.time = sim.time();
+  char line[256];
+  for (std::size_t k = 0; k < p.layers.size(); ++k) {
+    const Layer& l = p.layers[k];
+    const double fit = p.depth > 0 ? p.surface_velocity * takahashi_shape(l.z_mid / p.depth) : 0.0;
+    std::snprintf(line, sizeof line, "%.6f,%.6g,%zu,%.6g,%.9g,%d,%.9g\n", p.time, center, k, l.z_mid, l.u_mean,
+                  l.count, fit);
+    profiles_csv_ += line;
+  }
+  std::snprintf(line, sizeof line, "%.6f,%.6g,%.6g,%d,%.9g,%.9g,%.6g,%.6g,%.6g\n", p.time, center, p.depth, p.count,
+                p.surface_velocity, p.mean_velocity, p.mean_to_surface, p.takahashi_residual, p.solid_fraction);
+  fits_csv_ += line;
+  profiles_.push_back(p);
+}
+
+void FlowAnalyses::record_field(const Simulation& sim) {
+  const ParticleState& s = sim.state();
+  std::string csv = "id,x_m,y_m,vx_m_per_s,vy_m_per_s,radius_m\n";
+  char line[192];
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (!s.alive[i]) continue;
+    std::snprintf(line, sizeof line, "%zu,%.6f,%.6f,%.6f,%.6f,%.4f\n", i, s.x[i], s.y[i], s.vx[i], s.vy[i],
+                  s.radius[i]);
+    csv += line;
+  }
+  fields_.emplace_back(sim.time(), std::move(csv));
+}
+
+void FlowAnalyses::estimate_wall_load(const Simulation& sim, const std::string& wall, Vec2d base, Vec2d normal) {
+  if (wall_estimates_.contains(wall)) return;
+  const Vec2d d = settings_.flow_direction;
+  // The flow arriving at the wall: a section 15 m upstream of its base, 10 m each way along the flow.
+  const double s_wall = base.x * d.x + base.y * d.y;
+  const VelocityProfile p = velocity_profile(sim.state(), bed_, d, s_wall - 15.0, 10.0, settings_.profile_layers);
+  const double c = p.solid_fraction;
+  const double rho = rho_s_ * c + (rho_w_ ? *rho_w_ * (1.0 - c) : 0.0);
+  const double v = p.mean_velocity;
+  const double h = p.depth;
+  // The normal of the wall against the flow direction: only that component of v loads it.
+  const double vn = v * std::abs(normal.x * d.x + normal.y * d.y);
+  wall_estimates_[wall] = {{"time", sim.time()},
+                           {"alpha", settings_.wall_alpha},
+                           {"upstream_velocity_m_per_s", v},
+                           {"upstream_depth_m", h},
+                           {"solid_fraction", c},
+                           {"bulk_density_kg_per_m3", rho},
+                           {"design_force_N_per_m", settings_.wall_alpha * rho * vn * vn * h},
+                           {"formula", "F = alpha rho v^2 h per unit width, rho = rho_s c + rho_w (1 - c)"}};
+}
+
+void FlowAnalyses::write(const Simulation& sim, const std::string& dir, const std::string& provenance,
+                         nlohmann::json& summary) const {
+  const std::string head = "# " + provenance + "\n";
+  write_file_atomically(dir + "/mean_velocity.csv", head + mean_csv_);
+  write_file_atomically(dir + "/flow_metrics.csv", head + metrics_csv_);
+  if (!settings_.profile_times.empty()) {
+    write_file_atomically(dir + "/velocity_profiles.csv", head + profiles_csv_);
+    write_file_atomically(dir + "/profile_fits.csv", head + fits_csv_);
+  }
+  for (const auto& [t, csv] : fields_) {
+    write_file_atomically(dir + "/fields/t" + fmt("%.6g", t) + ".csv", head + csv);
+  }
+
+  // Boulder concentration (section 6): passes per radius class, radii by rank from the head.
+  const Vec2d d = settings_.flow_direction;
+  const ParticleState& now = sim.state();
+  std::string passes_csv = head + "radius_lo_m,radius_hi_m,count,mean_passes\n";
+  char line[192];
+  for (const RadiusClassPasses& c : passes_by_radius(reference_, now, d, settings_.radius_class_width)) {
+    std::snprintf(line, sizeof line, "%.4f,%.4f,%d,%.6g\n", c.r_lo, c.r_hi, c.count, c.mean_passes);
+    passes_csv += line;
+  }
+  write_file_atomically(dir + "/passes_by_radius.csv", passes_csv);
+  const HeadRadii before = head_radii(reference_, d, settings_.head_count);
+  const HeadRadii after = head_radii(now, d, settings_.head_count);
+  std::string ranks_csv = head + "rank,radius_initial_m,radius_final_m\n";
+  for (std::size_t k = 0; k < std::max(before.rank.size(), after.rank.size()); ++k) {
+    std::snprintf(line, sizeof line, "%zu,%s,%s\n", k + 1,
+                  k < before.radius.size() ? fmt("%.4f", before.radius[k]).c_str() : "",
+                  k < after.radius.size() ? fmt("%.4f", after.radius[k]).c_str() : "");
+    ranks_csv += line;
+  }
+  write_file_atomically(dir + "/head_radii.csv", ranks_csv);
+
+  nlohmann::json a;
+  a["mean_flow_velocity_end_m_per_s"] = last_mean_velocity_;
+  a["scattering"] = {{"max_isolated", max_isolated_}, {"max_height_above_bed_m", max_height_}};
+  a["velocity_roughness_mean"] = roughness_rows_ ? roughness_sum_ / roughness_rows_ : 0.0;
+  a["segregation"] = {{"head_count", settings_.head_count},
+                      {"initial", {{"slope_m_per_rank", before.slope}, {"intercept_m", before.intercept},
+                                   {"mean_radius_m", before.mean_radius}}},
+                      {"final", {{"slope_m_per_rank", after.slope}, {"intercept_m", after.intercept},
+                                 {"mean_radius_m", after.mean_radius}}}};
+  nlohmann::json fits = nlohmann::json::array();
+  for (const VelocityProfile& p : profiles_) {
+    fits.push_back({{"time", p.time}, {"depth_m", p.depth}, {"surface_velocity_m_per_s", p.surface_velocity},
+                    {"mean_to_surface", p.mean_to_surface}, {"takahashi_residual", p.takahashi_residual}});
+  }
+  a["profiles"] = fits;
+  if (deposit_) {
+    a["deposit"] = *deposit_;
+  } else if (settings_.plain_start) {
+    const Deposit dep = measure_deposit(now, bed_, d);
+    a["deposit"] = {{"time", sim.time()},
+                    {"length_m", dep.length},
+                    {"max_thickness_m", dep.max_thickness},
+                    {"count", dep.count},
+                    {"settled", false},
+                    {"paper_length_m", kPaperDepositLength},
+                    {"paper_max_thickness_m", kPaperDepositThickness}};
+  }
+  if (!wall_estimates_.empty()) a["wall_design_estimates"] = wall_estimates_;
+  summary["analysis"] = a;
+}
+
+}  // namespace debrisbox
