@@ -6,6 +6,7 @@
 
 #include "app/bench.h"
 #include "app/check_scene.h"
+#include "app/compare_runs.h"
 #include "app/run_scene.h"
 #include "scene/scene_error.h"
 #include "version.h"
@@ -51,6 +52,13 @@ int main(int argc, char** argv) {
   bench->add_option("--csv", bench_options.csv, "also write the results to this CSV file");
   bench->add_option("--case", bench_options.cases, "cases to run: collapse, pile (default both)");
 
+  CLI::App* compare = app.add_subcommand("compare", "two finished runs side by side (e.g. dry vs wet)");
+  std::string run_a, run_b;
+  double compare_every = 2.0;
+  compare->add_option("run_a", run_a, "output folder of the first run")->required()->check(CLI::ExistingDirectory);
+  compare->add_option("run_b", run_b, "output folder of the second run")->required()->check(CLI::ExistingDirectory);
+  compare->add_option("--every", compare_every, "interval of the velocity table (s)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -67,6 +75,7 @@ int main(int argc, char** argv) {
   try {
     if (*check) return check_command(check_file, parse_overrides(check_sets));
     if (*bench) return bench_command(bench_options);
+    if (*compare) return compare_command(run_a, run_b, compare_every);
     if (run.scene_file.empty()) {
       std::cerr << app.help();
       return kExitBadInput;

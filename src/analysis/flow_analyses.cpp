@@ -46,7 +46,8 @@ FlowAnalyses::FlowAnalyses(const Scene& scene, ParticleState reference)
   mean_csv_ = "time_s,mean_speed_m_per_s,mean_flow_velocity_m_per_s";
   if (settings_.plain_start) mean_csv_ += ",head_sample_count,head_sample_mean_velocity_m_per_s";
   mean_csv_ += "\n";
-  metrics_csv_ = "time_s,isolated,isolated_fraction,max_height_above_bed_m,velocity_roughness\n";
+  metrics_csv_ = "time_s,isolated,isolated_fraction,max_height_above_bed_m,velocity_roughness,"
+                 "velocity_deviation_rms_m_per_s\n";
   profiles_csv_ = "time_s,s_center_m,layer,z_mid_m,u_mean_m_per_s,count,u_takahashi_m_per_s\n";
   fits_csv_ = "time_s,s_center_m,depth_m,count,surface_velocity_m_per_s,mean_velocity_m_per_s,mean_to_surface,"
               "takahashi_residual,solid_fraction\n";
@@ -85,13 +86,15 @@ void FlowAnalyses::row(const Simulation& sim) {
 
   const Scattering sc = measure_scattering(s, bed_);
   const VelocityRoughness vr = measure_velocity_roughness(s);
-  std::snprintf(line, sizeof line, "%.6f,%d,%.6g,%.6g,%.6g\n", t, sc.isolated, sc.isolated_fraction, sc.max_height,
-                vr.roughness);
+  std::snprintf(line, sizeof line, "%.6f,%d,%.6g,%.6g,%.6g,%.6g\n", t, sc.isolated, sc.isolated_fraction,
+                sc.max_height, vr.roughness, vr.rms_deviation);
   metrics_csv_ += line;
   max_isolated_ = std::max(max_isolated_, sc.isolated);
   max_height_ = std::max(max_height_, sc.max_height);
-  if (vr.count > 0) {
+  // Averaged only while the flow moves (>= 1 m/s): at rest the ratio is noise over nothing.
+  if (vr.count > 0 && vr.mean_speed >= 1.0) {
     roughness_sum_ += vr.roughness;
+    deviation_sum_ += vr.rms_deviation;
     ++roughness_rows_;
   }
 
@@ -157,7 +160,9 @@ void FlowAnalyses::record_field(const Simulation& sim) {
 }
 
 void FlowAnalyses::estimate_wall_load(const Simulation& sim, const std::string& wall, Vec2d base, Vec2d normal) {
-  if (wall_estimates_.contains(wall)) return;
+  // Kept: the largest estimate over the first 3 s after the impact, i.e. the design load of the flow's
+  // densest, fastest arrival (the head alone is too sparse to define a bulk density).
+  if (wall_estimates_.contains(wall) && sim.time() > wall_estimates_[wall]["impact_time"].get<double>() + 3.0) return;
   const Vec2d d = settings_.flow_direction;
   // The flow arriving at the wall: a section 15 m upstream of its base, 10 m each way along the flow.
   const double s_wall = base.x * d.x + base.y * d.y;
@@ -168,13 +173,17 @@ void FlowAnalyses::estimate_wall_load(const Simulation& sim, const std::string& 
   const double h = p.depth;
   // The normal of the wall against the flow direction: only that component of v loads it.
   const double vn = v * std::abs(normal.x * d.x + normal.y * d.y);
+  const double force = settings_.wall_alpha * rho * vn * vn * h;
+  const double impact = wall_estimates_.contains(wall) ? wall_estimates_[wall]["impact_time"].get<double>() : sim.time();
+  if (wall_estimates_.contains(wall) && force <= wall_estimates_[wall]["design_force_N_per_m"].get<double>()) return;
   wall_estimates_[wall] = {{"time", sim.time()},
+                           {"impact_time", impact},
                            {"alpha", settings_.wall_alpha},
                            {"upstream_velocity_m_per_s", v},
                            {"upstream_depth_m", h},
                            {"solid_fraction", c},
                            {"bulk_density_kg_per_m3", rho},
-                           {"design_force_N_per_m", settings_.wall_alpha * rho * vn * vn * h},
+                           {"design_force_N_per_m", force},
                            {"formula", "F = alpha rho v^2 h per unit width, rho = rho_s c + rho_w (1 - c)"}};
 }
 
@@ -216,6 +225,7 @@ void FlowAnalyses::write(const Simulation& sim, const std::string& dir, const st
   a["mean_flow_velocity_end_m_per_s"] = last_mean_velocity_;
   a["scattering"] = {{"max_isolated", max_isolated_}, {"max_height_above_bed_m", max_height_}};
   a["velocity_roughness_mean"] = roughness_rows_ ? roughness_sum_ / roughness_rows_ : 0.0;
+  a["velocity_deviation_rms_mean_m_per_s"] = roughness_rows_ ? deviation_sum_ / roughness_rows_ : 0.0;
   a["segregation"] = {{"head_count", settings_.head_count},
                       {"initial", {{"slope_m_per_rank", before.slope}, {"intercept_m", before.intercept},
                                    {"mean_radius_m", before.mean_radius}}},

@@ -44,7 +44,7 @@ class FlowAnalyses {
   std::string mean_csv_, metrics_csv_, profiles_csv_, fits_csv_;
   std::vector<std::pair<double, std::string>> fields_;  // time, CSV text
   std::vector<VelocityProfile> profiles_;
-  double roughness_sum_ = 0.0;
+  double roughness_sum_ = 0.0, deviation_sum_ = 0.0;
   int roughness_rows_ = 0;
   int max_isolated_ = 0;
   double max_height_ = 0.0;

@@ -32,6 +32,7 @@ WallProbe::WallProbe(const Scene& scene, const Simulation& sim, std::size_t wall
   summary_.wall = name_;
   totals_csv_ = "time_s,normal_force_mean_N_per_m,normal_force_peak_N_per_m,moment_mean_Nm_per_m,"
                 "moment_peak_Nm_per_m\n";
+  runup_csv_ = "time_s,band_count,max_runup_m,mean_along_wall_velocity_m_per_s\n";
   elements_csv_ = "time_s,element,x_m,y_m,fx_mean_N_per_m,fy_mean_N_per_m,normal_mean_N_per_m\n";
 }
 
@@ -84,6 +85,46 @@ void WallProbe::row(double time) {
   time_ = time;
 }
 
+// Particles in a band 3 m deep on the wall's loaded face: the highest top along the wall, and their mean
+// velocity along it (up positive). Running up shows as a rising top with positive velocity; falling
+// back as a negative velocity after the peak.
+void WallProbe::observe_runup(const ParticleState& s, double time) {
+  constexpr double kBand = 3.0;
+  // Along the wall, oriented from the base towards the tip.
+  double dirx = -normal_.y, diry = normal_.x;
+  if (segments_.empty()) return;
+  const double tipx = mid_x_.back() - base_.x, tipy = mid_y_.back() - base_.y;
+  if (dirx * tipx + diry * tipy < 0) {
+    dirx = -dirx;
+    diry = -diry;
+  }
+  int count = 0;
+  double top = 0.0, v_along = 0.0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (!s.mobile(i)) continue;
+    const double rx = s.x[i] - base_.x, ry = s.y[i] - base_.y;
+    const double along = rx * dirx + ry * diry;
+    const double off = -(rx * normal_.x + ry * normal_.y);  // distance in front of the face (upstream)
+    if (off < 0.0 || off > kBand + s.radius[i] || along < 0.0 || along > height_) continue;
+    ++count;
+    top = std::max(top, along + s.radius[i]);
+    v_along += s.vx[i] * dirx + s.vy[i] * diry;
+  }
+  const double v = count ? v_along / count : 0.0;
+  char line[128];
+  std::snprintf(line, sizeof line, "%.6f,%d,%.6g,%.6g\n", time, count, top, v);
+  runup_csv_ += line;
+  if (top > summary_.max_runup) {
+    summary_.max_runup = top;
+    summary_.max_runup_time = time;
+  }
+  summary_.max_rising_speed = std::max(summary_.max_rising_speed, v);
+  if (summary_.max_runup > 0.0 && time > summary_.max_runup_time) {
+    summary_.max_falling_speed = std::max(summary_.max_falling_speed, -v);
+    if (summary_.max_runup > height_ / 3.0 && -v > 0.5) summary_.ran_up_and_fell_back = true;
+  }
+}
+
 WallProbeSummary WallProbe::summary() const {
   WallProbeSummary s = summary_;
   if (steps_after_impact_ > 0) {
@@ -97,6 +138,7 @@ void WallProbe::write(const std::string& dir, const std::string& provenance) con
   const std::string head = "# " + provenance + ", wall " + name_ + "\n";
   write_file_atomically(dir + "/wall_" + name_ + ".csv", head + totals_csv_);
   write_file_atomically(dir + "/wall_" + name_ + "_elements.csv", head + elements_csv_);
+  write_file_atomically(dir + "/wall_" + name_ + "_runup.csv", head + runup_csv_);
 }
 
 }  // namespace debrisbox

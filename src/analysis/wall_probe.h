@@ -22,6 +22,12 @@ struct WallProbeSummary {
   double peak_moment = 0.0;       // N·m/m, largest per-step |moment| about the base
   double mean_normal_force_after_impact = 0.0;  // N/m, time average from the impact to the end
   double mean_moment_after_impact = 0.0;        // N·m/m
+  // Run-up (paper §4, conclusion 6): particles within a band of the wall's upstream face.
+  double max_runup = 0.0;          // m, highest particle top along the wall above its base
+  double max_runup_time = 0.0;     // s
+  double max_rising_speed = 0.0;   // m/s, largest mean along-wall velocity (up) of the band
+  double max_falling_speed = 0.0;  // m/s, largest mean along-wall velocity down the wall after the peak
+  bool ran_up_and_fell_back = false;  // rose above a third of the wall and then fell back down it
 };
 
 class WallProbe {
@@ -31,6 +37,7 @@ class WallProbe {
 
   void accumulate(const Simulation& sim);  // every step
   void row(double time);                   // at each output time: closes the interval
+  void observe_runup(const ParticleState& state, double time);  // at each output time
   void write(const std::string& dir, const std::string& provenance) const;
   WallProbeSummary summary() const;
   const std::string& name() const { return name_; }
@@ -55,7 +62,7 @@ class WallProbe {
   std::int64_t steps_after_impact_ = 0;
   double total_normal_after_ = 0.0, total_moment_after_ = 0.0;
   WallProbeSummary summary_;
-  std::string totals_csv_, elements_csv_;
+  std::string totals_csv_, elements_csv_, runup_csv_;
 };
 
 }  // namespace debrisbox

@@ -246,6 +246,7 @@ RunOutcome run_one(const RunRequest& req) {
     if (row) {
       for (WallProbe& p : probes) {
         p.row(sim.time());
+        p.observe_runup(sim.state(), sim.time());
         if (analyses && p.summary().impact_time >= 0.0) analyses->estimate_wall_load(sim, p.name(), p.base(), p.normal());
       }
       if (analyses) analyses->row(sim);
@@ -329,7 +330,12 @@ RunOutcome run_one(const RunRequest& req) {
                                 {"peak_time", w.peak_time},
                                 {"peak_moment_Nm_per_m", w.peak_moment},
                                 {"mean_normal_force_after_impact_N_per_m", w.mean_normal_force_after_impact},
-                                {"mean_moment_after_impact_Nm_per_m", w.mean_moment_after_impact}};
+                                {"mean_moment_after_impact_Nm_per_m", w.mean_moment_after_impact},
+                                {"max_runup_m", w.max_runup},
+                                {"max_runup_time", w.max_runup_time},
+                                {"max_rising_speed_m_per_s", w.max_rising_speed},
+                                {"max_falling_speed_m_per_s", w.max_falling_speed},
+                                {"ran_up_and_fell_back", w.ran_up_and_fell_back}};
   }
   summary["settings"] = nlohmann::json::parse(scene.canonical_json);
   write_file_atomically(req.out_dir / "summary.json", summary.dump(2) + "\n");
@@ -349,6 +355,23 @@ RunOutcome run_one(const RunRequest& req) {
                 sim.state().size(), static_cast<long long>(removed_total), wall,
                 wall > 0 ? particle_steps / wall / 1e6 : 0.0, wall > 0 ? simulated / wall : 0.0,
                 req.out_dir.string().c_str());
+    if (summary.contains("analysis") && summary["analysis"].contains("deposit")) {
+      const nlohmann::json& d = summary["analysis"]["deposit"];
+      std::printf("deposit at t = %s s: length %.1f m, max thickness %.1f m (paper at 18 s: %.1f m, %.1f m)%s\n",
+                  num(d["time"].get<double>()).c_str(), d["length_m"].get<double>(), d["max_thickness_m"].get<double>(),
+                  d["paper_length_m"].get<double>(), d["paper_max_thickness_m"].get<double>(),
+                  d["settled"].get<bool>() ? "" : "; the head is still moving");
+    }
+    const nlohmann::json walls = summary.contains("walls") ? summary.at("walls") : nlohmann::json::object();
+    for (auto it = walls.begin(); it != walls.end(); ++it) {
+      const std::string name = it.key();
+      const nlohmann::json& w = it.value();
+      std::printf("wall %s: first impact at %s s, peak normal force %.3g N/m, mean after impact %.3g N/m, peak base "
+                  "moment %.3g N m/m, run-up %.1f m\n",
+                  name.c_str(), num(w["impact_time"].get<double>()).c_str(), w["peak_normal_force_N_per_m"].get<double>(),
+                  w["mean_normal_force_after_impact_N_per_m"].get<double>(), w["peak_moment_Nm_per_m"].get<double>(),
+                  w["max_runup_m"].get<double>());
+    }
   }
   return {kExitDone};
 }

@@ -1,0 +1,151 @@
+// The paper's conclusions, checked on the shipped paper scenes at full size (1005 disks, the paper's
+// times: about 15 s of wall time in a release build). Each test names the conclusion it checks.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "../scenes/cli_fixture.h"
+
+namespace debrisbox {
+namespace {
+
+using testing::run_cli;
+using testing::ScratchDir;
+using testing::slurp;
+namespace fs = std::filesystem;
+
+// All scenes run once, sharing one cache, in one scratch folder.
+class PaperScenes : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new ScratchDir("paper");
+    for (const char* name : {"deposition", "dry_avalanche", "debris_flow", "wall_impact"}) {
+      results_[name] = run_cli(*dir_, "'" + testing::source_path(std::string("scenes/") + name + ".json") + "' -o " +
+                                          name + " --cache cache");
+    }
+    // The main job again: every prerequisite now comes from the cache.
+    results_["deposition_again"] =
+        run_cli(*dir_, "'" + testing::source_path("scenes/deposition.json") + "' -o deposition_again --cache cache");
+  }
+  static void TearDownTestSuite() {
+    delete dir_;
+    dir_ = nullptr;
+  }
+  static nlohmann::json summary(const std::string& run) {
+    return nlohmann::json::parse(slurp(*dir_ / (run + "/summary.json")));
+  }
+  // Column `name` of a debrisbox CSV, by time (first column).
+  static std::map<double, double> column(const std::string& file, const std::string& name) {
+    std::istringstream in(slurp(*dir_ / file));
+    std::string line;
+    int index = -1;
+    std::map<double, double> out;
+    while (std::getline(in, line)) {
+      if (line.empty() || line[0] == '#') continue;
+      std::vector<std::string> cells;
+      std::stringstream ss(line);
+      std::string c;
+      while (std::getline(ss, c, ',')) cells.push_back(c);
+      if (index < 0) {
+        for (std::size_t k = 0; k < cells.size(); ++k) {
+          if (cells[k] == name) index = static_cast<int>(k);
+        }
+        if (index < 0) ADD_FAILURE() << "no column " << name << " in " << file;
+        continue;
+      }
+      out[std::round(std::stod(cells[0]) * 1000) / 1000] = std::stod(cells[static_cast<std::size_t>(index)]);
+    }
+    return out;
+  }
+  static ScratchDir* dir_;
+  static std::map<std::string, testing::CliResult> results_;
+};
+ScratchDir* PaperScenes::dir_ = nullptr;
+std::map<std::string, testing::CliResult> PaperScenes::results_;
+
+TEST_F(PaperScenes, MainJobRunsTheChainThenReusesTheCache) {
+  const auto& first = results_["deposition"];
+  ASSERT_EQ(first.status, 0) << first.err;
+  EXPECT_NE(first.err.find("running the prerequisite"), std::string::npos);
+  EXPECT_NE(first.out.find("deposit at t = "), std::string::npos) << first.out;
+  EXPECT_NE(first.out.find("max thickness"), std::string::npos) << first.out;
+  const auto& again = results_["deposition_again"];
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_NE(again.err.find("reusing the cached state of debris_flow at t = 6.5 s"), std::string::npos) << again.err;
+  EXPECT_EQ(again.err.find("running the prerequisite"), std::string::npos) << again.err;
+  EXPECT_EQ(slurp(*dir_ / "deposition/checkpoints/final.ckpt"), slurp(*dir_ / "deposition_again/checkpoints/final.ckpt"));
+  const auto s = summary("deposition");
+  EXPECT_EQ(s["time"]["from"], 6.5);
+  EXPECT_EQ(s["time"]["to"], 18.0);
+  EXPECT_GT(s["analysis"]["deposit"]["max_thickness_m"].get<double>(), 1.0);
+}
+
+TEST_F(PaperScenes, EveryPaperSceneRuns) {
+  for (const char* name : {"dry_avalanche", "debris_flow", "wall_impact"}) {
+    EXPECT_EQ(results_[name].status, 0) << name << ": " << results_[name].err;
+    EXPECT_EQ(summary(name)["watchdog"]["state"], "ok") << name;
+  }
+}
+
+// Conclusion (1): the concentration of boulders at the head is measurable particle by particle.
+TEST_F(PaperScenes, Conclusion1BoulderConcentrationIsMeasuredPerParticle) {
+  const std::string passes = slurp(*dir_ / "debris_flow/passes_by_radius.csv");
+  // The five boulders (r = 1 m) form their own radius class.
+  EXPECT_NE(passes.find("1.0000,1.0500,5,"), std::string::npos) << passes;
+  const auto radius = column("debris_flow/head_radii.csv", "radius_final_m");
+  EXPECT_EQ(radius.size(), 100u);
+  for (const auto& [rank, r] : radius) EXPECT_GT(r, 0.1) << "rank " << rank;
+  const auto seg = summary("debris_flow")["analysis"]["segregation"];
+  EXPECT_TRUE(seg["final"]["slope_m_per_rank"].is_number());
+  EXPECT_NE(seg["final"]["slope_m_per_rank"], seg["initial"]["slope_m_per_rank"]);
+}
+
+// Conclusion (3): the debris flow is slower than the dry avalanche after the first seconds (the two
+// curves overlap for the first ~2 s, Fig. 12), and scatters less.
+TEST_F(PaperScenes, Conclusion3DebrisFlowIsSlowerAndScattersLess) {
+  const auto dry = column("dry_avalanche/mean_velocity.csv", "mean_flow_velocity_m_per_s");
+  const auto wet = column("debris_flow/mean_velocity.csv", "mean_flow_velocity_m_per_s");
+  EXPECT_NEAR(wet.at(1.0), dry.at(1.0), 0.1 * dry.at(1.0)) << "overlapping at first";
+  for (double t = 4.0; t <= 20.0; t += 2.0) EXPECT_LT(wet.at(t), 0.9 * dry.at(t)) << "t = " << t;
+  const auto sd = summary("dry_avalanche")["analysis"]["scattering"];
+  const auto sw = summary("debris_flow")["analysis"]["scattering"];
+  EXPECT_LT(sw["max_isolated"].get<int>(), sd["max_isolated"].get<int>());
+  EXPECT_LT(sw["max_height_above_bed_m"].get<double>(), sd["max_height_above_bed_m"].get<double>());
+}
+
+// Conclusion (4): the debris flow's velocity field is smoother. Measure: the rms deviation of each
+// particle's velocity from the mean of its neighbours (within 3 (r + median r)), averaged over the
+// output times while the flow moves. (Relative to the mean speed the two are alike; see README.)
+TEST_F(PaperScenes, Conclusion4DebrisFlowVelocityFieldIsSmoother) {
+  const double dry = summary("dry_avalanche")["analysis"]["velocity_deviation_rms_mean_m_per_s"];
+  const double wet = summary("debris_flow")["analysis"]["velocity_deviation_rms_mean_m_per_s"];
+  EXPECT_LT(wet, 0.8 * dry);
+}
+
+// Conclusion (6): on impact, particles run up the wall and fall back.
+TEST_F(PaperScenes, Conclusion6ParticlesRunUpTheWallAndFallBack) {
+  const auto w = summary("wall_impact")["walls"]["dam"];
+  EXPECT_GT(w["impact_time"].get<double>(), 6.5);
+  EXPECT_GT(w["max_runup_m"].get<double>(), 20.0);       // a third of the 60 m wall
+  EXPECT_GT(w["max_rising_speed_m_per_s"].get<double>(), 1.0);
+  EXPECT_GT(w["max_falling_speed_m_per_s"].get<double>(), 1.0);
+  EXPECT_TRUE(w["ran_up_and_fell_back"].get<bool>());
+  EXPECT_GT(w["peak_normal_force_N_per_m"].get<double>(), w["mean_normal_force_after_impact_N_per_m"].get<double>());
+  EXPECT_TRUE(summary("wall_impact")["analysis"]["wall_design_estimates"]["dam"]["design_force_N_per_m"].is_number());
+  EXPECT_TRUE(fs::exists(*dir_ / "wall_impact/wall_dam_elements.csv"));
+}
+
+TEST_F(PaperScenes, CompareShowsDryAndWetSideBySide) {
+  const auto r = run_cli(*dir_, "compare dry_avalanche debris_flow");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* needle : {"dry_avalanche", "debris_flow", "mean flow velocity", "scattering", "final slope"}) {
+    EXPECT_NE(r.out.find(needle), std::string::npos) << needle;
+  }
+  EXPECT_TRUE(fs::exists(*dir_ / "debris_flow/compare_dry_avalanche.csv"));
+}
+
+}  // namespace
+}  // namespace debrisbox
