@@ -65,7 +65,11 @@ int check_command(const std::string& scene_file, const std::vector<Override>& ov
   if (plan.chain.size() > 1) {
     std::printf("starts from:");
     for (std::size_t k = plan.chain.size() - 1; k-- > 0;) {
-      std::printf(" %s at %.4g s%s", plan.chain[k].file.c_str(), plan.chain[k + 1].start->at, k ? " <-" : "");
+      const StartFrom& st = *plan.chain[k + 1].start;
+      if (st.at_end) std::printf(" %s at its end", plan.chain[k].file.c_str());
+      else std::printf(" %s at %.4g s", plan.chain[k].file.c_str(), st.at);
+      if (st.clock) std::printf(" (clock set to %.4g s)", *st.clock);
+      std::printf("%s", k ? " <-" : "");
     }
     std::printf("\n");
   }
@@ -89,12 +93,20 @@ int check_command(const std::string& scene_file, const std::vector<Override>& ov
   }
   std::printf(", global damping %s", s.damping ? "on" : "off");
   if (s.damping) std::printf(" (Ci %.4g N s/m, Di %.4g N m s)", s.damping->translational, s.damping->rotational);
-  std::printf(", wall probes %s\n", probes ? "on" : "off");
+  std::printf(", wall probes %s", probes ? "on" : "off");
+  if (s.stop) std::printf(", stop when kinetic energy < %.4g J/m per particle after %.4g s", s.stop->kinetic_energy_per_particle, s.stop->after);
+  std::printf("\n");
+  if (s.analysis) {
+    std::printf("analysis: bed \"%s\", flow direction (%.4g, %.4g), %zu profile times, %zu field times%s\n",
+                s.analysis->bed.c_str(), s.analysis->flow_direction.x, s.analysis->flow_direction.y,
+                s.analysis->profile_times.size(), s.analysis->field_times.size(),
+                s.analysis->plain_start ? ", head sample on the plain" : "");
+  }
   const StepLimit& lim = plan.limits.back();
   std::printf("time step: dt %.4g s, critical %.4g s (2 sqrt(m_min/K_max), m_min %.4g kg, K_max %.4g N/m, damping ratio "
               "%.3g), ratio %.4f, allowed up to %.2f x critical\n",
               s.time.dt, lim.critical, lim.m_min, lim.k_max, lim.zeta_max, s.time.dt / lim.critical, lim.safe_fraction);
-  const double t0 = s.start ? s.start->at : 0.0;
+  const double t0 = s.start ? (s.start->clock ? *s.start->clock : s.start->at) : 0.0;
   const double steps = std::round((s.time.end - t0) / s.time.dt);
   const double cost = steps * static_cast<double>(p.size());
   std::printf("run: t = %.4g .. %.4g s, %.0f steps, output every %.4g s\n", t0, s.time.end, steps,

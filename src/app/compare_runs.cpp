@@ -127,6 +127,26 @@ int compare_command(const std::string& run_a, const std::string& run_b, double e
        1e3 * get(sb, {"analysis", "segregation", "final", "slope_m_per_rank"}), "%16.4f");
   line("  final intercept a (m)", get(sa, {"analysis", "segregation", "final", "intercept_m"}),
        get(sb, {"analysis", "segregation", "final", "intercept_m"}), "%16.4f");
+  // The paper's conclusions (3) and (4), as these two runs show them (B is expected to be the wet one).
+  bool slower = true;
+  for (double t = std::max(t0, 4.0); t <= t1 + 1e-9; t += every) {
+    slower = slower && at_time(mb, "mean_flow_velocity_m_per_s", t) < at_time(ma, "mean_flow_velocity_m_per_s", t);
+  }
+  const auto verdict = [](bool yes) { return yes ? "yes" : "no"; };
+  std::printf("paper's conclusions, %s against %s:\n", nb.c_str(), na.c_str());
+  std::printf("  (3) slower from 4 s on: %s; scatters less: %s\n", verdict(slower),
+              verdict(get(sb, {"analysis", "scattering", "max_isolated"}) < get(sa, {"analysis", "scattering", "max_isolated"}) &&
+                      get(sb, {"analysis", "scattering", "max_height_above_bed_m"}) <
+                          get(sa, {"analysis", "scattering", "max_height_above_bed_m"})));
+  std::printf("  (4) smoother velocity field (rms deviation from neighbours): %s\n",
+              verdict(get(sb, {"analysis", "velocity_deviation_rms_mean_m_per_s"}) <
+                      get(sa, {"analysis", "velocity_deviation_rms_mean_m_per_s"})));
+  std::printf("  (1) boulders nearer the head (final slope < initial): %s %s, %s %s\n", na.c_str(),
+              verdict(get(sa, {"analysis", "segregation", "final", "slope_m_per_rank"}) <
+                      get(sa, {"analysis", "segregation", "initial", "slope_m_per_rank"})),
+              nb.c_str(),
+              verdict(get(sb, {"analysis", "segregation", "final", "slope_m_per_rank"}) <
+                      get(sb, {"analysis", "segregation", "initial", "slope_m_per_rank"})));
   try {
     write_file_atomically(fs::path(run_b) / ("compare_" + na + ".csv"), csv);
   } catch (const std::exception& e) {
