@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   app.add_option("--resume", run.resume, "continue this scene from one of its checkpoints");
   app.add_option("--cache", run.cache_dir, "folder for cached prerequisite states (default out/.cache/)");
   app.add_flag("-q,--quiet", run.quiet, "no progress line and no closing line");
+  app.add_flag("--no-render", run.no_render, "skip frames, video and plots");
 
   CLI::App* check = app.add_subcommand("check", "validate a scene and print what will be simulated");
   std::string check_file;

@@ -11,6 +11,7 @@
 
 #include "app/run_scene.h"
 #include "io/atomic_file.h"
+#include "plots/plot_figures.h"
 
 namespace debrisbox {
 
@@ -149,6 +150,8 @@ int compare_command(const std::string& run_a, const std::string& run_b, double e
                       get(sb, {"analysis", "segregation", "initial", "slope_m_per_rank"})));
   try {
     write_file_atomically(fs::path(run_b) / ("compare_" + na + ".csv"), csv);
+    const auto plots = plot_comparison(run_a, run_b, run_b);
+    if (!plots.empty()) std::printf("%zu comparison plots in %s/plots\n", plots.size(), run_b.c_str());
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;

@@ -15,6 +15,7 @@
 #include "app/scene_plan.h"
 #include "io/atomic_file.h"
 #include "io/checkpoint.h"
+#include "plots/plot_figures.h"
 #include "scene/scene_error.h"
 #include "sim/simulation.h"
 #include "sim/watchdog.h"
@@ -37,6 +38,7 @@ struct RunRequest {
   fs::path final_copy;                // also write the final state here (a prerequisite's cache entry)
   bool quiet = false;
   bool top = true;                    // the scene asked for (not a prerequisite)
+  bool render = true;                 // frames, video and plots
 };
 
 struct RunOutcome {
@@ -339,6 +341,17 @@ RunOutcome run_one(const RunRequest& req) {
   }
   summary["settings"] = nlohmann::json::parse(scene.canonical_json);
   write_file_atomically(req.out_dir / "summary.json", summary.dump(2) + "\n");
+  if (req.top && req.render && !trip) {
+    // The paper's figures from the CSVs just written (gnuplot); a missing gnuplot costs the plots, not the run.
+    try {
+      const std::vector<PlotResult> plots = plot_run(req.out_dir.string());
+      if (!req.quiet && !plots.empty()) {
+        std::cerr << plots.size() << " plots in " << (req.out_dir / "plots").string() << "\n";
+      }
+    } catch (const std::exception& e) {
+      std::cerr << "warning: no plots: " << e.what() << "\n";
+    }
+  }
 
   if (trip) {
     std::cerr << scene.file << ": " << trip->message << "\n";
@@ -390,6 +403,7 @@ int run_command(const RunOptions& options) {
     req.cache_dir = options.cache_dir.empty() ? fs::path("out") / ".cache" : fs::path(options.cache_dir);
     req.end = scene.time.end;
     req.quiet = options.quiet;
+    req.render = !options.no_render;
     const double start = scene.start ? scene.start->at : 0.0;
     if (options.until) {
       if (!(*options.until > start)) {

@@ -20,6 +20,7 @@ struct RunOptions {
   std::optional<double> until;   // stop at this simulated time instead of /time/end
   std::string resume;            // checkpoint of this same scene to continue from
   bool quiet = false;
+  bool no_render = false;        // no frames, video or plots
 };
 
 // Runs and returns the exit status; prints errors to stderr.

@@ -1,0 +1,59 @@
+// PNG plots of the paper's figures from a finished run's analysis CSVs (issue 4, "Plots"), drawn
+// by gnuplot's pngcairo terminal.
+//
+// Each figure is a self-contained gnuplot script kept beside its PNG in <run>/plots/, reading the
+// run's CSVs by relative path ('../mean_velocity.csv'), so that a user can restyle a figure and
+// redraw it with `cd plots && gnuplot <name>.gp` without debrisbox. Values that gnuplot cannot
+// read from the CSVs (fit parameters, the wall design force) are written into the script as named
+// variables with a comment saying where they came from.
+//
+// Figures made by plot_run, each only when its input files exist in the run:
+//   mean_velocity        mean flow velocity vs time (Fig. 12); for the deposition also the
+//                        head-sample mean velocity (Fig. 24)          <- mean_velocity.csv
+//   velocity_profiles    u vs height above the bed per profile time, with the fitted Takahashi
+//                        profile u = u_s (1 - (1 - z/h)^1.5) (Figs 5, 6 / 22, 23)
+//                                                  <- velocity_profiles.csv, profile_fits.csv
+//   wall_force_<wall>    total normal force, interval mean and peak, with the design estimate
+//                        (Fig. 17)                 <- wall_<wall>.csv, summary.json
+//   wall_moment_<wall>   base moment (Fig. 18)     <- wall_<wall>.csv
+//   wall_runup_<wall>    max run-up height along the wall   <- wall_<wall>_runup.csv
+//   passes               mean passes per radius class (Fig. 26)    <- passes_by_radius.csv
+//   head_radii           radius vs rank from the head, initial and final, with their
+//                        least-squares lines (Figs 27-30)   <- head_radii.csv, summary.json
+// and by plot_comparison (both runs must have the input):
+//   comparison_mean_velocity   mean flow velocity of both runs (Fig. 12)
+//   comparison_head_radii      initial and both final regression lines (Fig. 31)
+//   comparison_scattering      isolated particles vs time (flow_metrics.csv)
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace debrisbox {
+
+struct PlotResult {
+  std::string name;    // figure name, e.g. "mean_velocity"
+  std::string png;     // path of the PNG
+  std::string script;  // path of the gnuplot script that drew it
+};
+
+// Writes <run_dir>/plots/<name>.gp and <name>.png for every figure whose inputs exist in the run
+// (none, and no plots folder, when there are none). std::runtime_error when run_dir is not a
+// folder, an input file cannot be read or lacks a column the figure needs, or gnuplot fails (the
+// message names the script); std::invalid_argument for a size outside 16..20000 pixels.
+std::vector<PlotResult> plot_run(const std::string& run_dir, int width = 900, int height = 600);
+
+// Comparisons of two runs (dry vs wet), written into <out_dir>/plots; the scripts read the runs'
+// CSVs by paths relative to that folder. Errors as for plot_run.
+std::vector<PlotResult> plot_comparison(const std::string& run_a, const std::string& run_b,
+                                        const std::string& out_dir, int width = 900, int height = 600);
+
+// The step every figure goes through: writes <plots_dir>/<name>.gp (atomically) as the terminal,
+// output and datafile settings followed by `body`, runs gnuplot on it from plots_dir, and puts the
+// PNG in place only once gnuplot has succeeded, so a failed plot leaves any earlier PNG untouched
+// and no partial one. On failure the .gp is kept for debugging and std::runtime_error carries its
+// path and gnuplot's messages.
+PlotResult render_gnuplot(const std::string& plots_dir, const std::string& name, const std::string& body,
+                          int width, int height);
+
+}  // namespace debrisbox
