@@ -69,3 +69,21 @@ if(DEBRISBOX_TESTS)
     endif()
   endforeach()
 endif()
+
+# --- renderer (render/) ---
+# Off-screen frames (OSMesa: no display, no EGL, no GPU), text through FreeType, PNG through libpng and
+# MP4 through Debian's ffmpeg (run as a child process, not linked). debrisbox_core links it publicly so that
+# the program and every test executable get it.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(PNG REQUIRED)
+find_package(Freetype REQUIRED)
+find_package(Threads REQUIRED)
+file(GLOB DEBRISBOX_RENDER_SOURCES CONFIGURE_DEPENDS render/*.cpp)
+add_library(debrisbox_render STATIC ${DEBRISBOX_RENDER_SOURCES})
+# `render` for "frame_worker.h"; the source root too, for "render/frame_worker.h" from src/.
+target_include_directories(debrisbox_render PUBLIC render src ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(debrisbox_render PRIVATE ${DEBRISBOX_WARNINGS})
+target_link_libraries(debrisbox_render PUBLIC PkgConfig::OSMESA PNG::PNG Freetype::Freetype Threads::Threads)
+target_link_libraries(debrisbox_core PUBLIC debrisbox_render)
+# --- end renderer (render/) ---

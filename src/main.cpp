@@ -7,6 +7,7 @@
 #include "app/bench.h"
 #include "app/check_scene.h"
 #include "app/compare_runs.h"
+#include "app/render_run.h"
 #include "app/run_scene.h"
 #include "scene/scene_error.h"
 #include "version.h"
@@ -60,6 +61,20 @@ int main(int argc, char** argv) {
   compare->add_option("run_b", run_b, "output folder of the second run")->required()->check(CLI::ExistingDirectory);
   compare->add_option("--every", compare_every, "interval of the velocity table (s)");
 
+  CLI::App* render = app.add_subcommand("render", "draw a finished run's frames again, without simulating");
+  RenderOptions render_options;
+  render->add_option("run", render_options.run_dir, "output folder of a run with frames")->required()->check(CLI::ExistingDirectory);
+  render->add_option("-o,--output", render_options.output_dir, "folder for the frames and video (default RUN/render)");
+  render->add_option("--colour", render_options.colour, "radius or speed");
+  render->add_option("--view", render_options.view, "front or domain");
+  render->add_option("--front-width", render_options.front_width, "metres across a front close-up");
+  render->add_option("--rotation", render_options.rotation, "degrees to turn the scene before drawing");
+  render->add_option("--fps", render_options.fps, "frames per second of the video");
+  render->add_option("--width", render_options.width, "pixels (even)");
+  render->add_option("--height", render_options.height, "pixels (even)");
+  render->add_flag("--vectors", render_options.velocity_vectors, "draw velocity vectors");
+  render->add_flag("--forces", render_options.force_vectors, "draw wall-element force vectors");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -77,6 +92,7 @@ int main(int argc, char** argv) {
     if (*check) return check_command(check_file, parse_overrides(check_sets));
     if (*bench) return bench_command(bench_options);
     if (*compare) return compare_command(run_a, run_b, compare_every);
+    if (*render) return render_command(render_options);
     if (run.scene_file.empty()) {
       std::cerr << app.help();
       return kExitBadInput;

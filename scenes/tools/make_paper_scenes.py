@@ -30,6 +30,14 @@ TABLE1_PW = {"kn": 9.0e6, "ks": 3.0e6, "mu": 0.1, "restitution": 0.05}
 # normal stays defined until the centres meet), so the paper scenes raise the watchdog's overlap limit.
 WATCHDOG = {"max_overlap_ratio": 1.8}
 
+# Frames: a close-up that follows the front (Figs 4, 14, 19), drawn with world-vertical up (the slope frame
+# turned back by 30 degrees), coloured by radius class so that the boulders stand out.
+def frames(fps, view="front", width=150.0, **extra):
+    f = {"fps": fps, "width": 960, "height": 540, "view": view, "front_width": width, "rotation": -30.0}
+    f.update(extra)
+    return f
+
+
 WATER = {"density": 1500, "drag_coefficients": [
     {"below_radius": 0.5, "cd": 0.70}, {"below_radius": 0.75, "cd": 0.66}, {"cd": 0.80}]}
 
@@ -112,7 +120,7 @@ def flow_scene(name, wet):
         "domain": {"min": [-50, -200], "max": [SLOPE_LENGTH + 50, 400]},
         "analysis": ANALYSIS_SLOPE,
         "watchdog": WATCHDOG,
-        "output": {"checkpoints": [6.5, 13.0]},
+        "output": {"checkpoints": [6.5, 13.0], "frames": frames(20 if wet else 10)},
     }
     if wet:
         s["water"] = WATER
@@ -137,6 +145,7 @@ wall_impact = {
     "time": {"dt": 2.5e-4, "end": 15.0, "output_interval": 0.05},
     "domain": {"min": [-50, -200], "max": [SLOPE_LENGTH + 50, 400]},
     "analysis": {"bed": "slope", "flow_direction": [1, 0], "fields": {"times": [7.0, 9.0, 11.0, 12.0, 15.0]}},
+    "output": {"frames": frames(10, "window", window={"min": [150, -10], "max": [230, 60]}, force_vectors=True)},
     "watchdog": WATCHDOG,
 }
 
@@ -156,6 +165,7 @@ deposition = {
     "water": WATER,
     "time": {"dt": 2.5e-4, "end": 18.0, "output_interval": 0.05},
     "domain": {"min": [-50, -200], "max": [plain_end[0] + 50, plain_end[1] + 200]},
+    "output": {"frames": frames(10, "front", 200.0)},
     "analysis": {"bed": "bed", "flow_direction": [round(HORIZONTAL[0], 9), round(HORIZONTAL[1], 9)],
                  "plain_start": round(s_plain, 6),
                  "profiles": {"times": [8.5, 10.0, 11.5, 12.5, 13.5, 15.0, 17.0]},

@@ -11,6 +11,7 @@
 #include "analysis/flow_analyses.h"
 #include "analysis/series.h"
 #include "analysis/wall_probe.h"
+#include "app/frame_output.h"
 #include "app/progress.h"
 #include "app/scene_plan.h"
 #include "io/atomic_file.h"
@@ -211,6 +212,12 @@ RunOutcome run_one(const RunRequest& req) {
   for (std::size_t w = 0; w < scene.walls.size(); ++w) {
     if (scene.walls[w].record_forces) probes.emplace_back(scene, sim, w, push);
   }
+  // The renderer is only initialised when the scene asks for frames (and not for prerequisites).
+  std::unique_ptr<FrameOutput> frames;
+  if (req.top && req.render && scene.output.frames) {
+    const auto& gen = plan.chain.front().particles.generator;
+    frames = std::make_unique<FrameOutput>(scene, req.out_dir, push, gen ? gen->boulder_radius : 0.0);
+  }
   std::int64_t removed_total = removed0;
   const auto write_series = [&] {
     if (scene.output.series) write_file_atomically(req.out_dir / "series.csv", series.csv(prov));
@@ -266,15 +273,35 @@ RunOutcome run_one(const RunRequest& req) {
 
   fs::create_directories(req.out_dir);
   if (!req.resume) observe(true);
+  if (frames) frames->maybe_capture(sim, sim.steps());
   while (!trip && !stopped && sim.steps() < end_steps) {
     sim.step();
     for (WallProbe& p : probes) p.accumulate(sim);
+    if (frames) frames->maybe_capture(sim, sim.steps());
     particle_steps += static_cast<double>(alive);
     observe(false);
     progress.update(sim.time(), sim.steps() - steps0, particle_steps);
   }
   progress.finish(sim.time(), sim.steps() - steps0, particle_steps);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  nlohmann::json frames_json;
+  if (frames) {
+    // Waiting for the worker to drain is part of the rendering cost, measured apart from the run's time.
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      const FrameWorker::Stats st = frames->finish();
+      frames_json = {{"frames", st.frames},
+                     {"video", frames->video().string()},
+                     {"render_seconds", st.render_seconds},
+                     {"png_seconds", st.png_seconds},
+                     {"video_seconds", st.video_seconds},
+                     {"simulation_blocked_seconds", st.submit_wait_seconds},
+                     {"drain_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
+    } catch (const std::exception& e) {
+      std::cerr << "warning: frames or video failed: " << e.what() << "\n";
+      frames_json = {{"error", e.what()}};
+    }
+  }
 
   write_series();
   for (const WallProbe& p : probes) p.write(req.out_dir.string(), prov);
@@ -305,6 +332,7 @@ RunOutcome run_one(const RunRequest& req) {
   summary["particle_steps_per_s"] = wall > 0.0 ? particle_steps / wall : 0.0;
   summary["real_time_factor"] = wall > 0.0 ? simulated / wall : 0.0;
   summary["terms"] = terms_json(scene);
+  if (!frames_json.is_null()) summary["frames"] = frames_json;
   if (trip) {
     summary["watchdog"] = {{"state", "tripped"},
                            {"reason", trip->reason},

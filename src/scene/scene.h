@@ -136,7 +136,23 @@ struct WatchdogSettings {
   int check_every = 50;            // steps between checks
 };
 
+// Frames and video (output.frames). Absent: the renderer is not even initialised.
+struct FrameSettings {
+  enum class View { domain, front, window };
+  double fps = 20.0;            // frames per simulated second
+  int width = 1280, height = 720;  // pixels (even, for the video's yuv420p)
+  bool colour_by_speed = false; // else by radius class (boulders stand out)
+  bool velocity_vectors = false;
+  bool force_vectors = false;   // wall-element forces of recording walls
+  View view = View::domain;
+  double front_width = 150.0;   // m shown across a front-following close-up
+  Vec2d window_min, window_max; // m, View::window
+  double rotation = 0.0;        // degrees: turns the scene's frame before drawing (slope frame -> world)
+  bool video = true;            // <scene>.mp4 next to the frames
+};
+
 struct OutputSettings {
+  std::optional<FrameSettings> frames;
   bool series = true;                  // series.csv
   std::vector<double> checkpoints;     // s, simulated times at which a checkpoint is written
   Vec2d front_direction{1.0, 0.0};     // unit vector; front = max over particles of x·d

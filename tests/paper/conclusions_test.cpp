@@ -22,13 +22,15 @@ class PaperScenes : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new ScratchDir("paper");
+    // The main job renders its frames, video and plots; the others skip rendering to keep the suite short.
     for (const char* name : {"deposition", "dry_avalanche", "debris_flow", "wall_impact"}) {
+      const std::string render = std::string(name) == "deposition" ? "" : " --no-render";
       results_[name] = run_cli(*dir_, "'" + testing::source_path(std::string("scenes/") + name + ".json") + "' -o " +
-                                          name + " --cache cache");
+                                          name + " --cache cache" + render);
     }
     // The main job again: every prerequisite now comes from the cache.
-    results_["deposition_again"] =
-        run_cli(*dir_, "'" + testing::source_path("scenes/deposition.json") + "' -o deposition_again --cache cache");
+    results_["deposition_again"] = run_cli(
+        *dir_, "'" + testing::source_path("scenes/deposition.json") + "' -o deposition_again --cache cache --no-render");
   }
   static void TearDownTestSuite() {
     delete dir_;
@@ -77,7 +79,13 @@ TEST_F(PaperScenes, MainJobRunsTheChainThenReusesTheCache) {
   EXPECT_NE(again.err.find("reusing the cached state of debris_flow at t = 6.5 s"), std::string::npos) << again.err;
   EXPECT_EQ(again.err.find("running the prerequisite"), std::string::npos) << again.err;
   EXPECT_EQ(slurp(*dir_ / "deposition/checkpoints/final.ckpt"), slurp(*dir_ / "deposition_again/checkpoints/final.ckpt"));
+  // What the main job leaves beside its CSVs: frames, the video and the plots.
+  EXPECT_TRUE(fs::exists(*dir_ / "deposition/frames/frame_00000.png"));
+  EXPECT_TRUE(fs::exists(*dir_ / "deposition/deposition.mp4"));
+  EXPECT_TRUE(fs::exists(*dir_ / "deposition/plots/mean_velocity.png"));
+  EXPECT_TRUE(fs::exists(*dir_ / "deposition/plots/mean_velocity.gp"));
   const auto s = summary("deposition");
+  EXPECT_EQ(s["frames"]["frames"], 116);  // 10 per simulated second from 6.5 to 18 s, both ends included
   EXPECT_EQ(s["time"]["from"], 6.5);
   EXPECT_EQ(s["time"]["to"], 18.0);
   EXPECT_GT(s["analysis"]["deposit"]["max_thickness_m"].get<double>(), 1.0);
@@ -136,6 +144,15 @@ TEST_F(PaperScenes, Conclusion6ParticlesRunUpTheWallAndFallBack) {
   EXPECT_GT(w["peak_normal_force_N_per_m"].get<double>(), w["mean_normal_force_after_impact_N_per_m"].get<double>());
   EXPECT_TRUE(summary("wall_impact")["analysis"]["wall_design_estimates"]["dam"]["design_force_N_per_m"].is_number());
   EXPECT_TRUE(fs::exists(*dir_ / "wall_impact/wall_dam_elements.csv"));
+}
+
+TEST_F(PaperScenes, RenderDrawsTheSavedFramesAgainWithoutSimulating) {
+  const auto r = run_cli(*dir_, "render deposition -o again --colour speed --view domain --width 320 --height 180");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::exists(*dir_ / "again/frames/frame_00115.png"));
+  EXPECT_TRUE(fs::exists(*dir_ / "again/deposition.mp4"));
+  const auto bad = run_cli(*dir_, "render dry_avalanche");  // rendered with --no-render: no snapshots
+  EXPECT_EQ(bad.status, 2);
 }
 
 TEST_F(PaperScenes, CompareShowsDryAndWetSideBySide) {

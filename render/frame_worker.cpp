@@ -1,0 +1,157 @@
+#include "frame_worker.h"
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+
+#include "png_writer.h"
+#include "video_encoder.h"
+
+namespace debrisbox {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+FrameWorker::FrameWorker(std::filesystem::path output_dir, std::filesystem::path video_path, double fps,
+                         ViewChooser choose_view, RenderStyle style)
+    : FrameWorker(std::move(output_dir), std::move(video_path), fps, std::move(choose_view), std::move(style),
+                  Options{}) {}
+
+FrameWorker::FrameWorker(std::filesystem::path output_dir, std::filesystem::path video_path, double fps,
+                         ViewChooser choose_view, RenderStyle style, Options options)
+    : output_dir_(std::move(output_dir)),
+      video_path_(std::move(video_path)),
+      fps_(fps),
+      choose_view_(std::move(choose_view)),
+      style_(std::move(style)),
+      options_(options) {
+  if (!choose_view_) throw std::invalid_argument("FrameWorker: no view chooser");
+  if (!(fps_ > 0)) throw std::invalid_argument("FrameWorker: frame rate must be > 0");
+  if (options_.queue_capacity == 0) options_.queue_capacity = 1;
+  thread_ = std::thread([this] { run(); });
+}
+
+FrameWorker::~FrameWorker() {
+  {
+    std::lock_guard lock(mutex_);
+    closing_ = true;
+    if (!finished_) abandon_ = true;
+    queue_.clear();
+  }
+  not_empty_.notify_all();
+  not_full_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+std::filesystem::path FrameWorker::frame_path(int index) const {
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%05d.png", index);
+  return output_dir_ / "frames" / name;
+}
+
+bool FrameWorker::submit(FrameSnapshot snapshot) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::unique_lock lock(mutex_);
+  not_full_.wait(lock, [&] { return queue_.size() < options_.queue_capacity || error_ || closing_; });
+  stats_.submit_wait_seconds += seconds_since(t0);
+  if (error_ || closing_) return false;
+  queue_.push_back(std::move(snapshot));
+  lock.unlock();
+  not_empty_.notify_one();
+  return true;
+}
+
+bool FrameWorker::failed() const {
+  std::lock_guard lock(mutex_);
+  return error_ != nullptr;
+}
+
+FrameWorker::Stats FrameWorker::stats() const {
+  std::lock_guard lock(mutex_);
+  return stats_;
+}
+
+void FrameWorker::finish() {
+  {
+    std::lock_guard lock(mutex_);
+    if (finished_) return;
+    finished_ = true;
+    closing_ = true;
+  }
+  not_empty_.notify_all();
+  if (thread_.joinable()) thread_.join();
+  std::exception_ptr error;
+  {
+    std::lock_guard lock(mutex_);
+    error = error_;
+  }
+  if (error) std::rethrow_exception(error);
+}
+
+void FrameWorker::run() {
+  // Owned by this thread: the OSMesa context is made current here, and an encoder left without close()
+  // (failure, abandon) removes its partial file when it goes out of scope.
+  std::unique_ptr<FrameRenderer> renderer;
+  std::unique_ptr<VideoEncoder> video;
+  int written = 0;
+  try {
+    while (true) {
+      FrameSnapshot snap;
+      {
+        std::unique_lock lock(mutex_);
+        not_empty_.wait(lock, [&] { return !queue_.empty() || closing_; });
+        if (abandon_) return;
+        if (queue_.empty()) break;  // closing and drained
+        snap = std::move(queue_.front());
+        queue_.pop_front();
+      }
+      not_full_.notify_one();
+
+      auto t0 = std::chrono::steady_clock::now();
+      const View view = choose_view_(snap);
+      if (!renderer) {
+        renderer = std::make_unique<FrameRenderer>(view.width_px, view.height_px, options_.supersample);
+        std::filesystem::create_directories(output_dir_ / "frames");
+        if (!video_path_.empty()) {
+          video = std::make_unique<VideoEncoder>(video_path_, view.width_px, view.height_px, fps_,
+                                                 options_.x264_preset);
+        }
+      }
+      const auto rgb = renderer->render(snap, view, style_);
+      const double t_render = seconds_since(t0);
+
+      t0 = std::chrono::steady_clock::now();
+      write_png(frame_path(options_.first_index + written), view.width_px, view.height_px, rgb, options_.fast_png);
+      const double t_png = seconds_since(t0);
+
+      t0 = std::chrono::steady_clock::now();
+      if (video) video->add_frame(rgb);
+      const double t_video = seconds_since(t0);
+      ++written;
+      std::lock_guard lock(mutex_);
+      stats_.frames = written;
+      stats_.render_seconds += t_render;
+      stats_.png_seconds += t_png;
+      stats_.video_seconds += t_video;
+    }
+    if (video) {
+      const auto t0 = std::chrono::steady_clock::now();
+      video->close();
+      std::lock_guard lock(mutex_);
+      stats_.video_seconds += seconds_since(t0);
+    }
+  } catch (...) {
+    std::lock_guard lock(mutex_);
+    error_ = std::current_exception();
+    queue_.clear();
+  }
+  not_full_.notify_all();  // a producer blocked on a full queue sees the failure
+}
+
+}  // namespace debrisbox

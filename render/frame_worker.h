@@ -1,0 +1,87 @@
+// Renders frames on a background thread, so that the simulation thread only copies a snapshot and goes on:
+// snapshots wait in a bounded queue (submit() blocks only when the renderer has fallen that far behind,
+// which bounds the memory), each is rendered, written as frames/frame_%05d.png and fed to the video.
+#pragma once
+
+#include <condition_variable>
+#include <cstddef>
+#include <deque>
+#include <exception>
+#include <filesystem>
+#include <functional>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "frame_renderer.h"
+#include "snapshot.h"
+#include "view.h"
+
+namespace debrisbox {
+
+class FrameWorker {
+ public:
+  using ViewChooser = std::function<View(const FrameSnapshot&)>;
+
+  struct Options {
+    std::size_t queue_capacity = 4;  // snapshots waiting at most
+    int supersample = 3;             // FrameRenderer's anti-aliasing factor
+    bool fast_png = true;            // quicker, somewhat larger PNGs (see write_png)
+    std::string x264_preset;         // empty: ffmpeg's default
+    int first_index = 0;             // number of the first PNG (e.g. to continue a resumed run's frames)
+  };
+
+  // Time spent by the worker and by the producer, for measuring the overhead of rendering.
+  struct Stats {
+    int frames = 0;
+    double render_seconds = 0, png_seconds = 0, video_seconds = 0;  // worker thread
+    double submit_wait_seconds = 0;  // producer blocked in submit() on a full queue
+  };
+
+  // Frames go to `output_dir`/frames/, the video to `video_path` (empty: no video). The frame size is that
+  // of the first view the chooser returns (it is called on the worker thread, once per frame); every later
+  // view must have the same size. The OSMesa context is created on the worker thread at the first frame.
+  FrameWorker(std::filesystem::path output_dir, std::filesystem::path video_path, double fps, ViewChooser choose_view,
+              RenderStyle style, Options options);
+  FrameWorker(std::filesystem::path output_dir, std::filesystem::path video_path, double fps, ViewChooser choose_view,
+              RenderStyle style);
+  // Without finish(): drops the waiting snapshots, stops the thread and leaves no partial video.
+  ~FrameWorker();
+  FrameWorker(const FrameWorker&) = delete;
+  FrameWorker& operator=(const FrameWorker&) = delete;
+
+  // Queues a snapshot (blocks while the queue is full). Returns false, dropping it, once the worker has
+  // failed: the error itself comes from finish(), so the caller need not check on every frame.
+  bool submit(FrameSnapshot snapshot);
+
+  // Renders what is queued, joins the thread and closes the video. Rethrows the worker's first exception.
+  // Idempotent (later calls do nothing).
+  void finish();
+
+  bool failed() const;
+  Stats stats() const;  // complete after finish()
+  std::filesystem::path frame_path(int index) const;  // output_dir/frames/frame_00042.png
+  // Frames already in output_dir/frames are overwritten by number, never deleted: a shorter re-render
+  // into the same folder leaves the old higher-numbered files.
+
+ private:
+  void run();
+
+  std::filesystem::path output_dir_, video_path_;
+  double fps_;
+  ViewChooser choose_view_;
+  RenderStyle style_;
+  Options options_;
+
+  mutable std::mutex mutex_;
+  std::condition_variable not_empty_, not_full_;
+  std::deque<FrameSnapshot> queue_;
+  bool closing_ = false;   // no more snapshots: finish the queue
+  bool abandon_ = false;   // destructor without finish(): drop the queue
+  bool finished_ = false;
+  std::exception_ptr error_;
+  Stats stats_;
+  std::thread thread_;
+};
+
+}  // namespace debrisbox

@@ -1,0 +1,214 @@
+#include "video_encoder.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string_view>
+
+extern char** environ;
+
+namespace debrisbox {
+namespace {
+
+// Blocks SIGPIPE in this thread while writing to ffmpeg, so that an ffmpeg which died makes write() fail
+// with EPIPE (reported as an error) instead of killing the whole simulation; a SIGPIPE raised meanwhile is
+// consumed before the mask is restored.
+class SigpipeBlock {
+ public:
+  SigpipeBlock() {
+    sigemptyset(&pipe_);
+    sigaddset(&pipe_, SIGPIPE);
+    sigset_t pending;
+    sigpending(&pending);
+    was_pending_ = sigismember(&pending, SIGPIPE) == 1;
+    pthread_sigmask(SIG_BLOCK, &pipe_, &old_);
+  }
+  ~SigpipeBlock() {
+    if (!was_pending_) {
+      const timespec zero{0, 0};
+      while (sigtimedwait(&pipe_, nullptr, &zero) == SIGPIPE) {
+      }
+    }
+    pthread_sigmask(SIG_SETMASK, &old_, nullptr);
+  }
+  SigpipeBlock(const SigpipeBlock&) = delete;
+  SigpipeBlock& operator=(const SigpipeBlock&) = delete;
+
+ private:
+  sigset_t pipe_, old_;
+  bool was_pending_ = false;
+};
+
+std::string format_fps(double fps) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", fps);
+  return buf;
+}
+
+}  // namespace
+
+bool VideoEncoder::on_path(const std::string& name) {
+  const char* path = std::getenv("PATH");
+  if (!path) return false;
+  std::string_view rest(path);
+  while (true) {
+    const auto colon = rest.find(':');
+    std::string dir(rest.substr(0, colon));
+    if (dir.empty()) dir = ".";
+    if (::access((dir + "/" + name).c_str(), X_OK) == 0) return true;
+    if (colon == std::string_view::npos) return false;
+    rest.remove_prefix(colon + 1);
+  }
+}
+
+VideoEncoder::VideoEncoder(std::filesystem::path output, int width, int height, double fps, std::string preset)
+    : output_(std::move(output)), width_(width), height_(height) {
+  if (width <= 0 || height <= 0 || width % 2 != 0 || height % 2 != 0) {
+    throw std::invalid_argument("video " + output_.string() + ": size " + std::to_string(width) + "x" +
+                                std::to_string(height) + " must be positive and even (yuv420p)");
+  }
+  if (!(fps > 0)) throw std::invalid_argument("video " + output_.string() + ": frame rate must be > 0");
+  if (!on_path("ffmpeg")) {
+    throw std::runtime_error("video " + output_.string() +
+                             ": ffmpeg is not on PATH (Debian: apt-get install ffmpeg)");
+  }
+  const auto dir = output_.parent_path();
+  std::error_code ec;
+  if (!dir.empty()) std::filesystem::create_directories(dir, ec);
+  if (ec) throw std::runtime_error("video " + output_.string() + ": cannot create the directory: " + ec.message());
+  temp_ = dir / (output_.stem().string() + ".tmp" + output_.extension().string());
+  log_ = dir / (output_.stem().string() + ".tmp.log");
+
+  const std::string size = std::to_string(width) + "x" + std::to_string(height);
+  std::vector<std::string> args = {"ffmpeg", "-y", "-loglevel", "error", "-f", "rawvideo", "-pixel_format",
+                                   "rgb24", "-video_size", size, "-framerate", format_fps(fps), "-i", "-",
+                                   "-c:v", "libx264"};
+  if (!preset.empty()) args.insert(args.end(), {"-preset", preset});
+  // -f mp4: the format must not depend on the file name's extension.
+  args.insert(args.end(), {"-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4", temp_.string()});
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+
+  // O_CLOEXEC: no other child (e.g. a second encoder) inherits the write end, which would keep ffmpeg
+  // from ever seeing the end of its input.
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) {
+    throw std::runtime_error("video " + output_.string() + ": pipe: " + std::strerror(errno));
+  }
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);
+  // ffmpeg's messages go to a log beside the video, quoted in the exception if it fails.
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  const int rc = posix_spawnp(&pid_, "ffmpeg", &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(fds[0]);
+  if (rc != 0) {
+    ::close(fds[1]);
+    pid_ = -1;
+    std::filesystem::remove(log_, ec);
+    throw std::runtime_error("video " + output_.string() + ": cannot start ffmpeg (" + std::strerror(rc) +
+                             (rc == ENOENT ? "; install it: apt-get install ffmpeg)" : ")"));
+  }
+  pipe_fd_ = fds[1];
+}
+
+VideoEncoder::~VideoEncoder() { abandon(); }
+
+void VideoEncoder::abandon() noexcept {
+  if (pipe_fd_ >= 0) ::close(pipe_fd_), pipe_fd_ = -1;
+  if (pid_ > 0) {
+    ::kill(pid_, SIGKILL);  // our own child: the partial video is discarded anyway
+    int status = 0;
+    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+    }
+    pid_ = -1;
+  }
+  std::error_code ec;
+  std::filesystem::remove(temp_, ec);
+  std::filesystem::remove(log_, ec);
+}
+
+std::string VideoEncoder::log_tail() const {
+  std::ifstream in(log_);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  std::string s = ss.str();
+  while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.pop_back();
+  if (s.size() > 2000) s = "..." + s.substr(s.size() - 2000);
+  return s.empty() ? "no message" : s;
+}
+
+void VideoEncoder::add_frame(const std::vector<std::uint8_t>& rgb) { add_frame(rgb.data(), rgb.size()); }
+
+void VideoEncoder::add_frame(const std::uint8_t* rgb, std::size_t size) {
+  const std::size_t expected = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 3;
+  if (size != expected) {
+    throw std::invalid_argument("video " + output_.string() + ": frame of " + std::to_string(size) +
+                                " bytes, expected " + std::to_string(expected));
+  }
+  if (pipe_fd_ < 0) throw std::runtime_error("video " + output_.string() + ": already closed");
+  SigpipeBlock block;
+  const auto* p = rgb;
+  std::size_t left = size;
+  while (left > 0) {
+    const ssize_t n = ::write(pipe_fd_, p, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int err = n < 0 ? errno : EIO;
+      // ffmpeg has gone: wait for it so that its message is complete.
+      ::close(pipe_fd_), pipe_fd_ = -1;
+      int status = 0;
+      while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+      }
+      pid_ = -1;
+      const std::string msg = log_tail();
+      abandon();
+      throw std::runtime_error("video " + output_.string() + ": ffmpeg stopped reading frames (" +
+                               std::strerror(err) + "): " + msg);
+    }
+    p += n, left -= static_cast<std::size_t>(n);
+  }
+  ++frames_;
+}
+
+void VideoEncoder::close() {
+  if (pid_ <= 0) throw std::runtime_error("video " + output_.string() + ": already closed");
+  if (frames_ == 0) {
+    abandon();
+    throw std::runtime_error("video " + output_.string() + ": no frames were given");
+  }
+  ::close(pipe_fd_), pipe_fd_ = -1;  // end of input: ffmpeg flushes and writes the moov atom
+  int status = 0;
+  while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+  }
+  pid_ = -1;
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    const std::string how = WIFEXITED(status) ? "exit status " + std::to_string(WEXITSTATUS(status))
+                                              : "signal " + std::to_string(WTERMSIG(status));
+    const std::string msg = log_tail();
+    abandon();
+    throw std::runtime_error("video " + output_.string() + ": ffmpeg failed (" + how + "): " + msg);
+  }
+  std::error_code ec;
+  std::filesystem::rename(temp_, output_, ec);
+  if (ec) {
+    abandon();
+    throw std::runtime_error("video " + output_.string() + ": cannot move it into place: " + ec.message());
+  }
+  std::filesystem::remove(log_, ec);
+}
+
+}  // namespace debrisbox

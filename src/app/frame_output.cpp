@@ -1,0 +1,159 @@
+#include "app/frame_output.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "io/atomic_file.h"
+#include "io/binary_stream.h"
+#include "render/radius_classes.h"
+#include "render/view.h"
+
+namespace debrisbox {
+
+namespace fs = std::filesystem;
+
+FrameSnapshot make_frame_snapshot(const Simulation& sim, const RadiusClasses& classes) {
+  FrameSnapshot f;
+  f.time = sim.time();
+  const ParticleState& s = sim.state();
+  f.disks.reserve(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (!s.alive[i]) continue;
+    f.disks.push_back({s.x[i], s.y[i], s.radius[i], s.vx[i], s.vy[i], classes.classify(s.radius[i])});
+  }
+  const std::vector<WallSegment>& segs = sim.segments();
+  for (std::size_t k = 0; k < segs.size(); ++k) {
+    f.segments.push_back({segs[k].ax, segs[k].ay, segs[k].bx(), segs[k].by(), sim.segment_force_x()[k],
+                          sim.segment_force_y()[k]});
+  }
+  return f;
+}
+
+void write_frame_snapshots(const fs::path& path, const std::vector<FrameSnapshot>& frames) {
+  BinaryWriter w;
+  w.str("debrisbox-frames-1");
+  w.u64(frames.size());
+  for (const FrameSnapshot& s : frames) {
+    w.f64(s.time);
+    w.u64(s.disks.size());
+    for (const FrameDisk& d : s.disks) {
+      for (double v : {d.x, d.y, d.r, d.vx, d.vy}) w.f64(v);
+      w.i32(d.radius_class);
+    }
+    w.u64(s.segments.size());
+    for (const FrameSegment& g : s.segments) {
+      for (double v : {g.ax, g.ay, g.bx, g.by, g.fx, g.fy}) w.f64(v);
+    }
+  }
+  write_file_atomically(path, w.bytes());
+}
+
+std::vector<FrameSnapshot> read_frame_snapshots(const fs::path& path) {
+  const std::string bytes = read_file(path);
+  BinaryReader r(bytes, path.string());
+  if (r.str() != "debrisbox-frames-1") throw std::runtime_error(path.string() + ": not a debrisbox snapshots file");
+  const auto count = [&](std::size_t record) {
+    const std::uint64_t n = r.u64();
+    if (n > r.remaining() / record) throw std::runtime_error(path.string() + ": truncated snapshots file");
+    return static_cast<std::size_t>(n);
+  };
+  std::vector<FrameSnapshot> frames(count(24));
+  for (FrameSnapshot& s : frames) {
+    s.time = r.f64();
+    s.disks.resize(count(44));
+    for (FrameDisk& d : s.disks) {
+      d.x = r.f64();
+      d.y = r.f64();
+      d.r = r.f64();
+      d.vx = r.f64();
+      d.vy = r.f64();
+      d.radius_class = r.i32();
+    }
+    s.segments.resize(count(48));
+    for (FrameSegment& g : s.segments) {
+      g.ax = r.f64();
+      g.ay = r.f64();
+      g.bx = r.f64();
+      g.by = r.f64();
+      g.fx = r.f64();
+      g.fy = r.f64();
+    }
+  }
+  return frames;
+}
+
+RenderStyle frame_style(const FrameSettings& f, const RadiusClasses& classes) {
+  RenderStyle st;
+  st.class_labels = classes.labels();
+  st.colour = f.colour_by_speed ? RenderStyle::Colour::speed : RenderStyle::Colour::radius_class;
+  st.velocity_vectors = f.velocity_vectors;
+  st.force_vectors = f.force_vectors;
+  return st;
+}
+
+FrameWorker::ViewChooser frame_view(const FrameSettings& f, Vec2d dir) {
+  const double rotation = f.rotation * M_PI / 180.0;
+  switch (f.view) {
+    case FrameSettings::View::front:
+      // The front is the 97th percentile along the flow, not the single furthest grain: one grain flung
+      // far ahead must not drag the close-up away from the flow. It sits at three quarters of the width.
+      return [f, dir, rotation](const FrameSnapshot& s) {
+        View v{0, 0, f.front_width, f.width, f.height, rotation};
+        if (s.disks.empty()) return v;
+        std::vector<double> along;
+        for (const FrameDisk& d : s.disks) along.push_back(d.x * dir.x + d.y * dir.y);
+        std::sort(along.begin(), along.end());
+        const double front = along[static_cast<std::size_t>(0.97 * static_cast<double>(along.size() - 1))];
+        std::vector<double> across;
+        for (const FrameDisk& d : s.disks) {
+          const double a = d.x * dir.x + d.y * dir.y;
+          if (a >= front - 0.75 * f.front_width && a <= front) across.push_back(-d.x * dir.y + d.y * dir.x);
+        }
+        std::sort(across.begin(), across.end());
+        const double mid = across.empty() ? 0.0 : across[across.size() / 2];
+        const double c = front - 0.25 * f.front_width;
+        v.cx = c * dir.x - mid * dir.y;
+        v.cy = c * dir.y + mid * dir.x;
+        return v;
+      };
+    case FrameSettings::View::window:
+      return [f, rotation](const FrameSnapshot&) {
+        return fit_view(f.window_min.x, f.window_min.y, f.window_max.x, f.window_max.y, f.width, f.height, 0.0,
+                        rotation);
+      };
+    case FrameSettings::View::domain:
+      break;
+  }
+  return [f, rotation](const FrameSnapshot& s) { return whole_domain_view(s, f.width, f.height, 0.05, rotation); };
+}
+
+FrameOutput::FrameOutput(const Scene& scene, const fs::path& out_dir, Vec2d dir, double boulder_radius)
+    : dir_(out_dir) {
+  // Just below the boulders' radius, so that they and only they form the last class.
+  classes_.boulder_radius = boulder_radius > 0 ? 0.999 * boulder_radius : 0.0;
+  const FrameSettings& f = *scene.output.frames;
+  every_ = std::max<std::int64_t>(1, std::llround(1.0 / (f.fps * scene.time.dt)));
+  video_ = f.video ? out_dir / (scene.name + ".mp4") : fs::path();
+  FrameWorker::Options options;
+  options.queue_capacity = 16;
+  options.supersample = 2;  // 2x2 supersampling: smooth edges at half the cost of 3x3
+  worker_ = std::make_unique<FrameWorker>(out_dir, video_, f.fps, frame_view(f, dir), frame_style(f, classes_), options);
+}
+
+FrameOutput::~FrameOutput() = default;
+
+void FrameOutput::maybe_capture(const Simulation& sim, std::int64_t steps) {
+  if (steps % every_ != 0) return;
+  FrameSnapshot snap = make_frame_snapshot(sim, classes_);
+  saved_.push_back(snap);
+  worker_->submit(std::move(snap));
+}
+
+FrameWorker::Stats FrameOutput::finish() {
+  write_frame_snapshots(dir_ / "snapshots.bin", saved_);
+  worker_->finish();
+  return worker_->stats();
+}
+
+}  // namespace debrisbox

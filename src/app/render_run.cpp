@@ -1,0 +1,108 @@
+#include "app/render_run.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "app/frame_output.h"
+#include "app/run_scene.h"
+#include "io/atomic_file.h"
+
+namespace debrisbox {
+
+namespace fs = std::filesystem;
+
+int render_command(const RenderOptions& o) {
+  const fs::path run(o.run_dir);
+  std::vector<FrameSnapshot> frames;
+  FrameSettings f;
+  std::string name = "render";
+  Vec2d dir{1.0, 0.0};
+  try {
+    const auto summary = nlohmann::json::parse(read_file(run / "summary.json"));
+    name = summary.at("scene").at("name").get<std::string>();
+    // Start from the settings the run was made with, then apply the options.
+    const auto& settings = summary.at("settings");
+    if (settings.contains("analysis") && settings["analysis"].contains("flow_direction")) {
+      dir = {settings["analysis"]["flow_direction"][0], settings["analysis"]["flow_direction"][1]};
+    } else if (settings.contains("output") && settings["output"].contains("front_direction")) {
+      dir = {settings["output"]["front_direction"][0], settings["output"]["front_direction"][1]};
+    }
+    const auto& out = settings.value("output", nlohmann::json::object());
+    if (out.contains("frames")) {
+      const auto& j = out["frames"];
+      f.fps = j.value("fps", f.fps);
+      f.width = j.value("width", f.width);
+      f.height = j.value("height", f.height);
+      f.colour_by_speed = j.value("colour", std::string("radius")) == "speed";
+      f.velocity_vectors = j.value("velocity_vectors", false);
+      f.force_vectors = j.value("force_vectors", false);
+      const std::string view = j.value("view", std::string("domain"));
+      f.view = view == "front" ? FrameSettings::View::front
+               : view == "window" ? FrameSettings::View::window
+                                  : FrameSettings::View::domain;
+      f.front_width = j.value("front_width", f.front_width);
+      f.rotation = j.value("rotation", 0.0);
+      if (j.contains("window")) {
+        f.window_min = {j["window"]["min"][0], j["window"]["min"][1]};
+        f.window_max = {j["window"]["max"][0], j["window"]["max"][1]};
+      }
+    }
+    frames = read_frame_snapshots(run / "snapshots.bin");
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << o.run_dir << ": " << e.what()
+              << " (render needs a finished run whose scene asked for frames)\n";
+    return kExitBadInput;
+  }
+  if (o.colour) {
+    if (*o.colour != "radius" && *o.colour != "speed") {
+      std::cerr << "error: --colour: expected radius or speed, found " << *o.colour << "\n";
+      return kExitBadInput;
+    }
+    f.colour_by_speed = *o.colour == "speed";
+  }
+  if (o.view) {
+    if (*o.view == "front") f.view = FrameSettings::View::front;
+    else if (*o.view == "domain") f.view = FrameSettings::View::domain;
+    else {
+      std::cerr << "error: --view: expected front or domain, found " << *o.view << "\n";
+      return kExitBadInput;
+    }
+  }
+  if (o.fps) f.fps = *o.fps;
+  if (o.front_width) f.front_width = *o.front_width;
+  if (o.rotation) f.rotation = *o.rotation;
+  if (o.width) f.width = *o.width;
+  if (o.height) f.height = *o.height;
+  if (f.width % 2 || f.height % 2 || f.width < 16 || f.height < 16) {
+    std::cerr << "error: --width/--height: expected even sizes of at least 16 pixels\n";
+    return kExitBadInput;
+  }
+  f.velocity_vectors = f.velocity_vectors || o.velocity_vectors;
+  f.force_vectors = f.force_vectors || o.force_vectors;
+  const fs::path out = o.output_dir.empty() ? run / "render" : fs::path(o.output_dir);
+  try {
+    // The classes were fixed when the run saved its snapshots; only their labels are needed here.
+    RadiusClasses classes;
+    int top = 0;
+    double boulder = 0.0;
+    for (const FrameSnapshot& s : frames) {
+      for (const FrameDisk& d : s.disks) {
+        if (d.radius_class > top || (d.radius_class == top && d.r > boulder)) boulder = d.r;
+        top = std::max(top, d.radius_class);
+      }
+    }
+    if (top > static_cast<int>(classes.upper.size())) classes.boulder_radius = boulder;
+    FrameWorker worker(out, out / (name + ".mp4"), f.fps, frame_view(f, dir), frame_style(f, classes));
+    for (FrameSnapshot& s : frames) worker.submit(std::move(s));
+    worker.finish();
+    std::printf("%d frames and %s\n", worker.stats().frames, (out / (name + ".mp4")).string().c_str());
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace debrisbox
