@@ -130,8 +130,8 @@ FrameWorker::ViewChooser frame_view(const FrameSettings& f, Vec2d dir) {
 
 FrameOutput::FrameOutput(const Scene& scene, const fs::path& out_dir, Vec2d dir, double boulder_radius)
     : dir_(out_dir) {
-  // Just below the boulders' radius, so that they and only they form the last class.
-  classes_.boulder_radius = boulder_radius > 0 ? 0.999 * boulder_radius : 0.0;
+  // The generator's boulders, and only they, form the last class (log-normal radii are clipped below them).
+  classes_.boulder_radius = boulder_radius;
   const FrameSettings& f = *scene.output.frames;
   every_ = std::max<std::int64_t>(1, std::llround(1.0 / (f.fps * scene.time.dt)));
   video_ = f.video ? out_dir / (scene.name + ".mp4") : fs::path();

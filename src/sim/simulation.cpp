@@ -200,7 +200,7 @@ void Simulation::wall_forces() {
     fx_[i] -= fxw;
     fy_[i] -= fyw;
     torque_[i] -= fs * li;
-    if constexpr (kRecord) {
+    if (kRecord && record_segment_[k]) {
       seg_fx_[k] += fxw;
       seg_fy_[k] += fyw;
       const double cx = px + nx * li - seg_base_x_[k], cy = py + ny * li - seg_base_y_[k];
