@@ -67,6 +67,33 @@ void Simulation::init_wall(WallSlot& w) const {
   w.drag = terms_.half_drag_factor(state_.radius[i]);
 }
 
+namespace {
+
+// One law for particle-particle and particle-wall slots (only the geometry differs): the spring, dashpot
+// and Coulomb law while touching, history ended otherwise, plus the water drag, which also acts across the
+// film. Returns the normal and tangential force on the partner j.
+template <bool kWater, class Slot>
+inline std::pair<double, double> slot_force(SpringDashpotCoulomb law, Slot& c, double overlap, double vn, double vs,
+                                            double dt) {
+  double fn = 0.0, fs = 0.0;
+  if (overlap > 0.0) {
+    law.eta_n = c.eta_n;
+    law.eta_s = c.eta_s;
+    const ContactForce f = spring_dashpot_coulomb(law, overlap, vn, vs, dt, c.shear);
+    fn = f.fn;
+    fs = f.fs;
+  } else {
+    c.shear = 0.0;
+  }
+  if constexpr (kWater) {
+    fn += water_drag(c.drag, vn);
+    fs += water_drag(c.drag, vs);
+  }
+  return {fn, fs};
+}
+
+}  // namespace
+
 void Simulation::step() {
   detector_.update(state_, terms_.dt);
   std::fill(fx_.begin(), fx_.end(), 0.0);
@@ -88,7 +115,7 @@ template <bool kWater>
 void Simulation::pair_forces() {
   const double dt = terms_.dt;
   const double reach = reach_;
-  SpringDashpotCoulomb law = terms_.particle_particle.law;
+  const SpringDashpotCoulomb law = terms_.particle_particle.law;
   const double* x = state_.x.data();
   const double* y = state_.y.data();
   const double* vx = state_.vx.data();
@@ -119,20 +146,7 @@ void Simulation::pair_forces() {
     const double rvx = vx[j] - vx[i], rvy = vy[j] - vy[i];
     const double vn = rvx * nx + rvy * ny;
     const double vs = -rvx * ny + rvy * nx - w[i] * li - w[j] * lj;
-    double fn = 0.0, fs = 0.0;
-    if (overlap > 0.0) {
-      law.eta_n = c.eta_n;
-      law.eta_s = c.eta_s;
-      const ContactForce f = spring_dashpot_coulomb(law, overlap, vn, vs, dt, c.shear);
-      fn = f.fn;
-      fs = f.fs;
-    } else {
-      c.shear = 0.0;
-    }
-    if constexpr (kWater) {
-      fn += water_drag(c.drag, vn);
-      fs += water_drag(c.drag, vs);
-    }
+    const auto [fn, fs] = slot_force<kWater>(law, c, overlap, vn, vs, dt);
     // Force on j: fn n + fs t, t = (-ny, nx); on i the opposite. Both get torque -fs * lever.
     const double fxj = fn * nx - fs * ny, fyj = fn * ny + fs * nx;
     fx[j] += fxj;
@@ -148,7 +162,7 @@ template <bool kWater, bool kRecord>
 void Simulation::wall_forces() {
   const double dt = terms_.dt;
   const double reach = reach_;
-  SpringDashpotCoulomb law = terms_.particle_wall.law;
+  const SpringDashpotCoulomb law = terms_.particle_wall.law;
   if constexpr (kRecord) {
     std::fill(seg_fx_.begin(), seg_fx_.end(), 0.0);
     std::fill(seg_fy_.begin(), seg_fy_.end(), 0.0);
@@ -182,20 +196,7 @@ void Simulation::wall_forces() {
     const double li = ri - 0.5 * overlap;
     const double vn = -(state_.vx[i] * nx + state_.vy[i] * ny);
     const double vs = -(-state_.vx[i] * ny + state_.vy[i] * nx) - state_.omega[i] * li;
-    double fn = 0.0, fs = 0.0;
-    if (overlap > 0.0) {
-      law.eta_n = c.eta_n;
-      law.eta_s = c.eta_s;
-      const ContactForce f = spring_dashpot_coulomb(law, overlap, vn, vs, dt, c.shear);
-      fn = f.fn;
-      fs = f.fs;
-    } else {
-      c.shear = 0.0;
-    }
-    if constexpr (kWater) {
-      fn += water_drag(c.drag, vn);
-      fs += water_drag(c.drag, vs);
-    }
+    const auto [fn, fs] = slot_force<kWater>(law, c, overlap, vn, vs, dt);
     const double fxw = fn * nx - fs * ny, fyw = fn * ny + fs * nx;  // force on the wall
     fx_[i] -= fxw;
     fy_[i] -= fyw;
