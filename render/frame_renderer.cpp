@@ -12,6 +12,14 @@
 #include "palette.h"
 #include "text.h"
 
+#if defined(__SANITIZE_ADDRESS__)
+// LeakSanitizer (the -DDEBRISBOX_SANITIZE=ON build): Mesa's OSMesa never frees a few hundred bytes of
+// framebuffer bookkeeping per context (its own leak, nothing this code can release), which would otherwise
+// fail every process that renders a frame. This hook is LSan's way for a program to ship its suppressions;
+// it lives in the renderer so that every executable that draws frames gets it.
+extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
+#endif
+
 namespace debrisbox {
 
 double round_down_nice(double x) {
@@ -201,8 +209,8 @@ struct FrameRenderer::Impl {
   int ws() const { return width * ss; }
   int hs() const { return height * ss; }
   bool make_current() {
-    // Re-binding the buffer makes OSMesa rebuild its framebuffer (fresh pages to fault in, a few ms at
-    // 1280x720x3), so it is only done when another context is current in this thread.
+    // Bound once, and again only if another context took this thread over in between: binding makes Mesa
+    // allocate framebuffer bookkeeping that it never frees (see the LeakSanitizer note above).
     const std::size_t bytes = static_cast<std::size_t>(ws()) * static_cast<std::size_t>(hs()) * 4;
     if (bound && OSMesaGetCurrentContext() == context && buffer.size() == bytes) return true;
     bound = false;
@@ -272,7 +280,7 @@ std::vector<std::uint8_t> FrameRenderer::render(const FrameSnapshot& snap, const
   glLoadIdentity();
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
-  glDisable(GL_BLEND);  // the scene is opaque; blending would make llvmpipe read every pixel back
+  glDisable(GL_BLEND);  // the scene is opaque (and llvmpipe is a little faster without blending)
   glClearColor(1, 1, 1, 1);
   glClear(GL_COLOR_BUFFER_BIT);
 

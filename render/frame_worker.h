@@ -27,7 +27,9 @@ class FrameWorker {
     std::size_t queue_capacity = 4;  // snapshots waiting at most
     int supersample = 3;             // FrameRenderer's anti-aliasing factor
     bool fast_png = true;            // quicker, somewhat larger PNGs (see write_png)
-    std::string x264_preset;         // empty: ffmpeg's default
+    // libx264's preset: "veryfast" takes half the CPU of ffmpeg's default ("medium", ~50 ms a 1280x720 frame
+    // of a flow) for slightly larger files; the encoder competes with the simulation for cores.
+    std::string x264_preset = "veryfast";
     int first_index = 0;             // number of the first PNG (e.g. to continue a resumed run's frames)
   };
 
