@@ -8,7 +8,7 @@
 namespace debrisbox {
 
 WallProbe::WallProbe(const Scene& scene, const Simulation& sim, std::size_t wall, Vec2d push)
-    : name_(scene.walls[wall].name), dt_(scene.time.dt) {
+    : name_(scene.walls[wall].name) {
   const std::vector<WallSegment>& segs = sim.segments();
   for (std::size_t k = 0; k < segs.size(); ++k) {
     if (static_cast<std::size_t>(segs[k].wall) != wall) continue;
@@ -82,7 +82,6 @@ void WallProbe::row(double time) {
   }
   sum_normal_ = sum_moment_ = max_normal_ = max_moment_ = 0.0;
   steps_ = 0;
-  time_ = time;
 }
 
 // Particles in a band 3 m deep on the wall's loaded face: the highest top along the wall, and their mean

@@ -52,12 +52,10 @@ class WallProbe {
   Vec2d normal_, base_;
   double height_ = 0.0;  // m, extent of the wall along its own direction
   double moment_sign_ = 1.0;
-  double dt_ = 0.0;
   // Current interval.
   std::vector<double> sum_fx_, sum_fy_;
   double sum_normal_ = 0.0, sum_moment_ = 0.0, max_normal_ = 0.0, max_moment_ = 0.0;
   std::int64_t steps_ = 0;
-  double time_ = 0.0;
   // Whole run.
   std::int64_t steps_after_impact_ = 0;
   double total_normal_after_ = 0.0, total_moment_after_ = 0.0;
