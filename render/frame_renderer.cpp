@@ -1,12 +1,13 @@
 #include "frame_renderer.h"
 
+#define GL_GLEXT_PROTOTYPES 1  // OSMesa exports the whole GL API: no loader needed
 #include <GL/osmesa.h>
+#include <GL/glext.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
-#include <unordered_map>
 #include <utility>
 
 #include "palette.h"
@@ -31,8 +32,6 @@ double round_down_nice(double x) {
 }
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // A value as a label: "10", "0.5", "12.3" (about 3 significant digits, trailing zeros dropped; an exponent
 // only outside 0.001 to 10^6).
@@ -59,63 +58,104 @@ std::string force_label(double f) {
   return number(f) + " N/m";
 }
 
-// Indexed triangles of one colour each, in supersampled GL pixels (origin bottom left, y up), drawn with one
-// glDrawElements: vertex arrays of OpenGL 1.1, which any OSMesa context has. Flat shading, since no
-// primitive has a gradient.
+// Everything drawn is indexed triangles in supersampled GL pixels (origin bottom left, y up), sent with one
+// glDrawElements. Edges are anti-aliased analytically, so that a frame needs no supersampling (llvmpipe's cost
+// grows with pixels and triangles: 3x3 supersampling of 60-triangle disks took 40 ms a frame):
+// - a disk, with its outline, is one quad; the fragment shader (kFragmentShader) computes each pixel's
+//   distance from the centre and covers it by how far inside the rim it is (a one-pixel ramp), and picks the
+//   outline or fill colour the same way;
+// - a straight-edged shape is its polygon inset by half a pixel at full alpha, in a band a pixel wide along
+//   its outline whose alpha falls to zero ("feathering"); the shader leaves it alone (an infinite radius).
 class Mesh {
  public:
   struct Vertex {
     float x, y;
-    std::uint8_t r, g, b, a;
+    float dx, dy, r_out, r_in;  // offset from the disk's centre and its radii, GL pixels (texture coordinate 0)
+    std::uint8_t r, g, b, a;    // fill colour and coverage
+    std::uint8_t er, eg, eb, pad;  // outline colour (the secondary colour)
+  };
+  struct Point {
+    double x, y;
   };
 
-  void clear() { v_.clear(), i_.clear(); }
+  // `feather`: half the width of the soft band along straight edges, in GL pixels (half a final pixel).
+  void clear(double feather) { v_.clear(), i_.clear(), feather_ = feather; }
 
-  void triangle(double x0, double y0, double x1, double y1, double x2, double y2, Rgb c, std::uint8_t a = 255) {
-    const auto k = add(x0, y0, c, a);
-    add(x1, y1, c, a);
-    add(x2, y2, c, a);
-    tri(k, k + 1, k + 2);
-  }
-  void quad(double x0, double y0, double x1, double y1, double x2, double y2, double x3, double y3, Rgb c,
-            std::uint8_t a = 255) {
-    const auto k = add(x0, y0, c, a);
-    add(x1, y1, c, a);
-    add(x2, y2, c, a);
-    add(x3, y3, c, a);
-    tri(k, k + 1, k + 2);
-    tri(k, k + 2, k + 3);
-  }
-  void rect(double x0, double y0, double x1, double y1, Rgb c, std::uint8_t a = 255) {
-    quad(x0, y0, x1, y0, x1, y1, x0, y1, c, a);
-  }
-  // A filled circle: a fan of n triangles around its centre.
-  void disk(double cx, double cy, double r, int n, Rgb c) {
-    const auto& u = unit_circle(n);
-    const auto rim = static_cast<std::uint32_t>(v_.size());
-    for (const auto& [cs, sn] : u) add(cx + r * cs, cy + r * sn, c, 255);
-    const auto centre = add(cx, cy, c, 255);
-    const auto un = static_cast<std::uint32_t>(n);
-    for (std::uint32_t i = 0; i < un; ++i) tri(rim + i, rim + (i + 1) % un, centre);
-  }
-  // A disk filled with `fill` inside an outline band of colour `edge` between r_in and r_out: the fill fan
-  // painted over a fan of the outline colour (2n triangles; a separate band would take 3n, and llvmpipe's
-  // cost is per triangle, set up on one thread).
-  void outlined_disk(double cx, double cy, double r_out, double r_in, int n, Rgb fill, Rgb edge) {
-    disk(cx, cy, r_out, n, edge);
-    disk(cx, cy, r_in, n, fill);
-  }
-  // A line of width w as a rectangle (GL's wide lines have implementation-defined limits), optionally with
-  // round caps so that consecutive wall elements join without notches.
-  void line(double ax, double ay, double bx, double by, double w, Rgb c, bool round_caps) {
-    const double len = std::hypot(bx - ax, by - ay);
-    if (len > 0) {
-      const double nx = -(by - ay) / len * 0.5 * w, ny = (bx - ax) / len * 0.5 * w;
-      quad(ax + nx, ay + ny, bx + nx, by + ny, bx - nx, by - ny, ax - nx, ay - ny, c);
+  // A disk of colour `fill` inside an outline band of colour `edge` between r_in and r_out.
+  void outlined_disk(double cx, double cy, double r_out, double r_in, Rgb fill, Rgb edge, std::uint8_t a = 255) {
+    const double h = r_out + 2 * feather_;  // the quad reaches past the soft rim
+    const auto k = static_cast<std::uint32_t>(v_.size());
+    for (const auto& [sx, sy] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
+      v_.push_back({static_cast<float>(cx + sx * h), static_cast<float>(cy + sy * h), static_cast<float>(sx * h),
+                    static_cast<float>(sy * h), static_cast<float>(r_out), static_cast<float>(r_in), fill.r, fill.g,
+                    fill.b, a, edge.r, edge.g, edge.b, 0});
     }
-    if (round_caps) {
-      disk(ax, ay, 0.5 * w, 12, c);
-      disk(bx, by, 0.5 * w, 12, c);
+    tri(k, k + 1, k + 2), tri(k, k + 2, k + 3);
+  }
+  void disk(double cx, double cy, double r, Rgb c, std::uint8_t a = 255) { outlined_disk(cx, cy, r, r, c, c, a); }
+
+  // A convex polygon (either orientation) with feathered edges.
+  void polygon(const Point* p, int n, Rgb c, std::uint8_t a = 255) {
+    if (n < 3) return;
+    double area2 = 0;
+    for (int i = 0; i < n; ++i) area2 += p[i].x * p[(i + 1) % n].y - p[(i + 1) % n].x * p[i].y;
+    const double out = area2 > 0 ? 1.0 : -1.0;
+    const auto base = static_cast<std::uint32_t>(v_.size());
+    for (int i = 0; i < n; ++i) {
+      const Point m = miter(outward(p[(i + n - 1) % n], p[i], out), outward(p[i], p[(i + 1) % n], out));
+      add(p[i].x - feather_ * m.x, p[i].y - feather_ * m.y, c, a);  // base + 2i: inner
+      add(p[i].x + feather_ * m.x, p[i].y + feather_ * m.y, c, 0);  // base + 2i + 1: outer
+    }
+    const auto un = static_cast<std::uint32_t>(n);
+    for (std::uint32_t i = 1; i + 1 < un; ++i) tri(base, base + 2 * i, base + 2 * (i + 1));
+    for (std::uint32_t i = 0; i < un; ++i) {
+      const std::uint32_t j = (i + 1) % un;
+      tri(base + 2 * i, base + 2 * i + 1, base + 2 * j + 1);
+      tri(base + 2 * i, base + 2 * j + 1, base + 2 * j);
+    }
+  }
+  // An axis-aligned rectangle with hard edges (overlay boxes on whole pixels).
+  void rect(double x0, double y0, double x1, double y1, Rgb c, std::uint8_t a = 255) {
+    const auto k = add(x0, y0, c, a);
+    add(x1, y0, c, a);
+    add(x1, y1, c, a);
+    add(x0, y1, c, a);
+    tri(k, k + 1, k + 2), tri(k, k + 2, k + 3);
+  }
+  // A polyline of width w (walls: chains of elements) with mitred joins, so that consecutive pieces share
+  // their edges instead of overlapping (overlapping soft edges would darken every joint). Open ends are cut
+  // square; `closed` joins the last point to the first. A line thinner than the soft band is drawn as wide
+  // as the band, fainter in proportion.
+  void polyline(const std::vector<Point>& p, double w, Rgb c, bool closed) {
+    const auto n = static_cast<int>(p.size());
+    if (n < 2) return;
+    const std::uint8_t a = thin_alpha(w);
+    const double h = 0.5 * w, f = feather_;
+    const auto base = static_cast<std::uint32_t>(v_.size());
+    for (int i = 0; i < n; ++i) {
+      const bool first = i == 0 && !closed, last = i == n - 1 && !closed;
+      const Point n1 = first ? outward(p[i], p[1], 1) : outward(p[(i + n - 1) % n], p[i], 1);
+      const Point n2 = last ? n1 : outward(p[i], p[(i + 1) % n], 1);
+      const Point m = miter(n1, n2);
+      // Along the line, outward at an open end (its feather): the tangent of the normal (nx, ny) is (-ny, nx).
+      const double tx = first ? n1.y : last ? -n1.y : 0, ty = first ? -n1.x : last ? n1.x : 0;
+      const double x = p[i].x, y = p[i].y;
+      // Four rails: outer left (alpha 0), inner left, inner right, outer right.
+      add(x + (h + f) * m.x + f * tx, y + (h + f) * m.y + f * ty, c, 0);
+      add(x + (h - f) * m.x - f * tx, y + (h - f) * m.y - f * ty, c, a);
+      add(x - (h - f) * m.x - f * tx, y - (h - f) * m.y - f * ty, c, a);
+      add(x - (h + f) * m.x + f * tx, y - (h + f) * m.y + f * ty, c, 0);
+    }
+    const int pieces = closed ? n : n - 1;
+    for (int i = 0; i < pieces; ++i) {
+      const std::uint32_t u = base + 4 * static_cast<std::uint32_t>(i);
+      const std::uint32_t v = base + 4 * static_cast<std::uint32_t>((i + 1) % n);
+      for (std::uint32_t k = 0; k < 3; ++k) tri(u + k, v + k, v + k + 1), tri(u + k, v + k + 1, u + k + 1);
+    }
+    if (!closed) {  // the feathered square ends
+      for (std::uint32_t e : {base, base + 4 * static_cast<std::uint32_t>(n - 1)}) {
+        tri(e, e + 1, e + 2), tri(e, e + 2, e + 3);
+      }
     }
   }
   // An arrow from a to b: a shaft of width w and a triangular head of the given length.
@@ -125,44 +165,115 @@ class Mesh {
     head = std::min(head, 0.35 * len);
     const double ux = (bx - ax) / len, uy = (by - ay) / len;
     const double hx = bx - ux * head, hy = by - uy * head;
-    line(ax, ay, hx, hy, w, c, false);
+    polyline({{ax, ay}, {hx, hy}}, w, c, false);
     const double half = std::max(0.45 * head, 0.9 * w);
-    triangle(bx, by, hx - uy * half, hy + ux * half, hx + uy * half, hy - ux * half, c);
+    const Point t[3] = {{bx, by}, {hx - uy * half, hy + ux * half}, {hx + uy * half, hy - ux * half}};
+    polygon(t, 3, c);
   }
 
   void draw() const {
     if (i_.empty()) return;
-    glShadeModel(GL_FLAT);
     glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
     glEnableClientState(GL_COLOR_ARRAY);
+    glEnableClientState(GL_SECONDARY_COLOR_ARRAY);
     glVertexPointer(2, GL_FLOAT, sizeof(Vertex), &v_[0].x);
+    glTexCoordPointer(4, GL_FLOAT, sizeof(Vertex), &v_[0].dx);
     glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex), &v_[0].r);
+    glSecondaryColorPointer(3, GL_UNSIGNED_BYTE, sizeof(Vertex), &v_[0].er);
     glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(i_.size()), GL_UNSIGNED_INT, i_.data());
+    glDisableClientState(GL_SECONDARY_COLOR_ARRAY);
     glDisableClientState(GL_COLOR_ARRAY);
+    glDisableClientState(GL_TEXTURE_COORD_ARRAY);
     glDisableClientState(GL_VERTEX_ARRAY);
   }
 
  private:
+  static constexpr float kNoDisk = 1e30f;  // the radius given to straight-edged shapes
+
+  static Point outward(const Point& a, const Point& b, double sign) {
+    const double dx = b.x - a.x, dy = b.y - a.y, l = std::hypot(dx, dy);
+    if (!(l > 0)) return {0, 0};
+    return {sign * dy / l, -sign * dx / l};
+  }
+  // The offset of a corner that moves both of its edges (outward unit normals n1, n2) out by one unit,
+  // limited to 4 units at sharp corners.
+  static Point miter(Point n1, Point n2) {
+    double mx = n1.x + n2.x, my = n1.y + n2.y;
+    const double d = 1 + n1.x * n2.x + n1.y * n2.y;
+    if (d > 1e-9) mx /= d, my /= d;
+    const double len = std::hypot(mx, my);
+    if (len > 4) mx *= 4 / len, my *= 4 / len;
+    return {mx, my};
+  }
+  // Lines thinner than the soft band are drawn as wide as it (see polyline), with this alpha.
+  std::uint8_t thin_alpha(double& w) const {
+    if (w >= 2 * feather_) return 255;
+    const auto a = static_cast<std::uint8_t>(std::lround(255 * std::max(w, 0.0) / (2 * feather_)));
+    w = 2 * feather_;
+    return a;
+  }
   std::uint32_t add(double x, double y, Rgb c, std::uint8_t a) {
-    v_.push_back({static_cast<float>(x), static_cast<float>(y), c.r, c.g, c.b, a});
+    v_.push_back({static_cast<float>(x), static_cast<float>(y), 0, 0, kNoDisk, kNoDisk, c.r, c.g, c.b, a, c.r, c.g,
+                  c.b, 0});
     return static_cast<std::uint32_t>(v_.size() - 1);
   }
   void tri(std::uint32_t a, std::uint32_t b, std::uint32_t c) { i_.insert(i_.end(), {a, b, c}); }
-  // cos/sin of n angles around the circle, computed once per n.
-  const std::vector<std::pair<double, double>>& unit_circle(int n) {
-    auto it = circles_.find(n);
-    if (it != circles_.end()) return it->second;
-    std::vector<std::pair<double, double>> u(static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i) {
-      u[static_cast<std::size_t>(i)] = {std::cos(2 * kPi * i / n), std::sin(2 * kPi * i / n)};
-    }
-    return circles_.emplace(n, std::move(u)).first->second;
-  }
 
   std::vector<Vertex> v_;
   std::vector<std::uint32_t> i_;
-  std::unordered_map<int, std::vector<std::pair<double, double>>> circles_;
+  double feather_ = 0.5;
 };
+
+// GLSL 1.20 (any OSMesa context has it): the fixed-function vertex path, and the disk coverage of Mesh.
+constexpr const char* kVertexShader = R"(#version 120
+void main() {
+  gl_Position = ftransform();
+  gl_FrontColor = gl_Color;
+  gl_FrontSecondaryColor = gl_SecondaryColor;
+  gl_TexCoord[0] = gl_MultiTexCoord0;
+}
+)";
+constexpr const char* kFragmentShader = R"(#version 120
+uniform float ramp;  // GL pixels per final pixel: the width of the soft rim
+void main() {
+  vec4 t = gl_TexCoord[0];  // xy: offset from the disk centre; z, w: outer and inner radius
+  float d = length(t.xy);
+  float cover = clamp((t.z - d) / ramp + 0.5, 0.0, 1.0);
+  float fill = clamp((t.w - d) / ramp + 0.5, 0.0, 1.0);
+  gl_FragColor = vec4(mix(gl_SecondaryColor.rgb, gl_Color.rgb, fill), gl_Color.a * cover);
+}
+)";
+
+GLuint compile(GLenum type, const char* source) {
+  const GLuint id = glCreateShader(type);
+  glShaderSource(id, 1, &source, nullptr);
+  glCompileShader(id);
+  GLint ok = 0;
+  glGetShaderiv(id, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[1024] = {};
+    glGetShaderInfoLog(id, sizeof log, nullptr, log);
+    glDeleteShader(id);
+    throw std::runtime_error(std::string("OSMesa: the renderer's shader does not compile: ") + log);
+  }
+  return id;
+}
+
+// The program drawing every Mesh, made current.
+GLuint make_program() {
+  const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader), fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
+  const GLuint program = glCreateProgram();
+  glAttachShader(program, vs);
+  glAttachShader(program, fs);
+  glLinkProgram(program);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint ok = 0;
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (!ok) throw std::runtime_error("OSMesa: the renderer's shaders do not link");
+  return program;
+}
 
 // Averages S x S blocks of the RGBA supersampled buffer (bottom row first) into top-down RGB rows of a
 // W x H image. S is a template parameter so that the inner loops unroll (3x faster than a run-time S).
@@ -200,6 +311,7 @@ struct FrameRenderer::Impl {
   bool bound = false;  // buffer made current with context (at the current size)
   std::vector<std::uint8_t> buffer;  // RGBA, (width*ss) x (height*ss), bottom row first (GL's order)
   TextRenderer text;
+  GLuint program = 0;
   Mesh scene, overlay;
 
   Impl(int w, int h, int s) : width(w), height(h), ss(s) {}
@@ -243,6 +355,7 @@ FrameRenderer::FrameRenderer(int width, int height, int supersample) {
     }
     --impl_->ss;
   }
+  impl_->program = make_program();
 }
 
 FrameRenderer::~FrameRenderer() = default;
@@ -253,6 +366,13 @@ int FrameRenderer::supersample() const { return impl_->ss; }
 
 std::vector<std::uint8_t> FrameRenderer::render(const FrameSnapshot& snap, const View& view,
                                                 const RenderStyle& style) {
+  std::vector<std::uint8_t> out;
+  render(snap, view, style, out);
+  return out;
+}
+
+void FrameRenderer::render(const FrameSnapshot& snap, const View& view, const RenderStyle& style,
+                           std::vector<std::uint8_t>& out) {
   Impl& m = *impl_;
   if (view.width_px != m.width || view.height_px != m.height) {
     throw std::invalid_argument("view of " + std::to_string(view.width_px) + "x" + std::to_string(view.height_px) +
@@ -261,6 +381,8 @@ std::vector<std::uint8_t> FrameRenderer::render(const FrameSnapshot& snap, const
   }
   if (!(view.width_m > 0)) throw std::invalid_argument("view width must be > 0 m");
   if (!m.make_current()) throw std::runtime_error("OSMesa: cannot make the context current");
+  glUseProgram(m.program);
+  glUniform1f(glGetUniformLocation(m.program, "ramp"), static_cast<float>(m.ss));
 
   const int W = m.width, H = m.height, s = m.ss;
   const double Ws = m.ws(), Hs = m.hs();
@@ -280,7 +402,8 @@ std::vector<std::uint8_t> FrameRenderer::render(const FrameSnapshot& snap, const
   glLoadIdentity();
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
-  glDisable(GL_BLEND);  // the scene is opaque (and llvmpipe is a little faster without blending)
+  glEnable(GL_BLEND);  // soft edges
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   glClearColor(1, 1, 1, 1);
   glClear(GL_COLOR_BUFFER_BIT);
 
@@ -291,7 +414,7 @@ std::vector<std::uint8_t> FrameRenderer::render(const FrameSnapshot& snap, const
 
   // --- the scene ---
   Mesh& mesh = m.scene;
-  mesh.clear();
+  mesh.clear(0.5 * s);
   double top_speed = 0;
   for (const auto& d : snap.disks) top_speed = std::max(top_speed, std::hypot(d.vx, d.vy));
   double smin = style.speed_min, smax = style.speed_max;
@@ -309,13 +432,27 @@ std::vector<std::uint8_t> FrameRenderer::render(const FrameSnapshot& snap, const
                          : class_colour(d.radius_class);
     // Outline: 1 final pixel, thinner on disks too small to carry it.
     const double w = std::min(1.0 * s * unit, 0.2 * r);
-    const int n = std::clamp(static_cast<int>(std::ceil(2 * kPi * r / 3.0)), 24, 256);
-    mesh.outlined_disk(gx, gy, r, r - w, n, fill, outline_of(fill));
+    mesh.outlined_disk(gx, gy, r, r - w, fill, outline_of(fill));
   }
-  for (const auto& g : snap.segments) {
-    const auto [ax, ay] = world(g.ax, g.ay);
-    const auto [bx, by] = world(g.bx, g.by);
-    mesh.line(ax, ay, bx, by, 3.0 * s * unit, kWallColour, true);
+  // Walls as chains: consecutive elements that share an end point are one polyline.
+  {
+    std::vector<Mesh::Point> chain;
+    const double wall_w = 3.0 * s * unit;
+    auto flush = [&] {
+      const bool closed = chain.size() > 3 && std::hypot(chain.front().x - chain.back().x,
+                                                         chain.front().y - chain.back().y) < 1e-3;
+      if (closed) chain.pop_back();
+      mesh.polyline(chain, wall_w, kWallColour, closed);
+      chain.clear();
+    };
+    for (const auto& g : snap.segments) {
+      const auto [ax, ay] = world(g.ax, g.ay);
+      const auto [bx, by] = world(g.bx, g.by);
+      if (!chain.empty() && std::hypot(chain.back().x - ax, chain.back().y - ay) > 1e-3) flush();
+      if (chain.empty()) chain.push_back({ax, ay});
+      chain.push_back({bx, by});
+    }
+    flush();
   }
 
   // Arrow scales: an explicit m per unit, or one making the frame's largest value 6 % of the view width
@@ -355,7 +492,7 @@ std::vector<std::uint8_t> FrameRenderer::render(const FrameSnapshot& snap, const
 
   // --- overlays (final-pixel layout; text is only measured here, drawn after the readback) ---
   Mesh& ov = m.overlay;
-  ov.clear();
+  ov.clear(0.5 * s);
   std::vector<Label> labels;
   TextRenderer& text = m.text;
   auto rect_px = [&](double c0, double r0, double c1, double r1, Rgb c, std::uint8_t a = 255) {
@@ -403,7 +540,7 @@ std::vector<std::uint8_t> FrameRenderer::render(const FrameSnapshot& snap, const
         const auto [sx, sy] = gl(bx0 + pad + swatch, row);
         const Rgb fill = class_colour(i);
         const double r = swatch * s;
-        ov.outlined_disk(sx, sy, r, r - s * unit, 32, fill, outline_of(fill));
+        ov.outlined_disk(sx, sy, r, r - s * unit, fill, outline_of(fill));
         const auto e = text.measure(style.class_labels[static_cast<std::size_t>(i)], small);
         labels.push_back({style.class_labels[static_cast<std::size_t>(i)],
                           static_cast<int>(bx0 + pad + 2 * swatch + pad * 0.7),
@@ -466,13 +603,11 @@ std::vector<std::uint8_t> FrameRenderer::render(const FrameSnapshot& snap, const
   };
   if (style.velocity_vectors) scale_arrow(vscale, number(vscale.reference) + " m/s", kVelocityColour, shaft);
   if (style.force_vectors) scale_arrow(fscale, force_label(fscale.reference), kForceColour, 1.5 * s * unit);
-  glEnable(GL_BLEND);  // the legend's and labels' translucent backings
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   ov.draw();
   glFinish();
 
   // --- read back: box-filter s x s blocks, flipping GL's bottom-up rows to top-down ---
-  std::vector<std::uint8_t> out(static_cast<std::size_t>(W) * static_cast<std::size_t>(H) * 3);
+  out.resize(static_cast<std::size_t>(W) * static_cast<std::size_t>(H) * 3);
   switch (s) {
     case 1: box_filter<1>(m.buffer.data(), W, H, out.data()); break;
     case 2: box_filter<2>(m.buffer.data(), W, H, out.data()); break;
@@ -481,7 +616,6 @@ std::vector<std::uint8_t> FrameRenderer::render(const FrameSnapshot& snap, const
   }
 
   for (const auto& l : labels) text.draw(out.data(), W, H, l.text, l.x, l.y_top, l.size, l.colour);
-  return out;
 }
 
 }  // namespace debrisbox

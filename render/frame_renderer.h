@@ -1,7 +1,9 @@
 // Draws one FrameSnapshot into an RGB image off-screen: Mesa's OSMesa renders OpenGL 1.x into a buffer in
-// memory, so frames need no display, no EGL and no GPU. Edges are anti-aliased by supersampling (the scene is
-// drawn at `supersample` times the size and box-filtered down: OSMesa has no multisampling). Text (time,
-// legend, scale labels) is added afterwards on the CPU image through FreeType (text.h).
+// memory, so frames need no display, no EGL and no GPU. Edges are anti-aliased analytically (disks are a
+// textured quad with a soft edge, straight edges are feathered): OSMesa has no multisampling, and
+// supersampling costs as many times the pixels. Optional supersampling (the scene drawn at `supersample`
+// times the size and box-filtered down) smooths further. Text (time, legend, scale labels) is added
+// afterwards on the CPU image through FreeType (text.h).
 #pragma once
 
 #include <cstdint>
@@ -36,9 +38,9 @@ struct RenderStyle {
 
 class FrameRenderer {
  public:
-  // An OSMesa context drawing width x height frames (supersampled internally; lowered if the size times
-  // `supersample` exceeds OSMesa's limit). Throws std::runtime_error if OSMesa or the font is unavailable.
-  FrameRenderer(int width, int height, int supersample = 3);
+  // An OSMesa context drawing width x height frames (supersampled internally when `supersample` > 1;
+  // lowered if the size times `supersample` exceeds OSMesa's limit). Throws std::runtime_error if OSMesa or the font is unavailable.
+  FrameRenderer(int width, int height, int supersample = 1);
   ~FrameRenderer();
   FrameRenderer(const FrameRenderer&) = delete;
   FrameRenderer& operator=(const FrameRenderer&) = delete;
@@ -46,6 +48,9 @@ class FrameRenderer {
   // The frame as width*height*3 bytes, RGB, rows top to bottom. The view's pixel size must be the
   // renderer's (std::invalid_argument otherwise). Call from one thread at a time.
   std::vector<std::uint8_t> render(const FrameSnapshot& snapshot, const View& view, const RenderStyle& style);
+  // The same into `rgb`, resized to the frame (a buffer reused from frame to frame is never reallocated).
+  void render(const FrameSnapshot& snapshot, const View& view, const RenderStyle& style,
+              std::vector<std::uint8_t>& rgb);
 
   int width() const;
   int height() const;

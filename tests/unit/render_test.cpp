@@ -11,6 +11,7 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "frame_renderer.h"
@@ -391,24 +392,48 @@ TEST(RenderFrame, WrongViewSizeIsRefused) {
 }
 
 TEST(RenderFrame, AntiAliasedEdges) {
-  // Supersampling leaves intermediate shades across a disk's edge; without it, only fill, outline, white.
+  // Without supersampling, a disk's rim is covered in proportion to how far each pixel's centre lies inside
+  // it (a one-pixel ramp): white a little more than half a pixel outside, the disk's own colours half a
+  // pixel inside, and a blend of the outline and white where the rim crosses the pixel centre.
   FrameSnapshot s;
   s.disks.push_back({0, 0, 5.3, 0, 0, 3});
   RenderStyle style;
   style.show_time = style.legend = style.scale_bar = false;
-  auto shades = [&](int supersample) {
-    FrameRenderer r(320, 240, supersample);
-    const auto img = r.render(s, test_view(), style);
-    std::vector<int> seen(256, 0);
-    for (int row = 60; row < 180; ++row) {
-      for (int col = 100; col < 220; ++col) seen[pixel(img, 320, col, row).g] = 1;
+  const View v = test_view();
+  FrameRenderer r(320, 240, 1);
+  const auto img = r.render(s, v, style);
+  const PixelPoint c = to_pixel(v, 0, 0);
+  const double radius = 5.3 * pixels_per_metre(v);  // 53 px
+  const Rgb edge = outline_of(class_colour(3));
+  int outside = 0, inside = 0, on_rim = 0;
+  std::vector<int> seen(256, 0);
+  for (int row = 60; row < 180; ++row) {
+    for (int col = 100; col < 220; ++col) {
+      const double d = std::hypot(col + 0.5 - c.col, row + 0.5 - c.row);
+      const Rgb p = pixel(img, 320, col, row);
+      seen[p.g] = 1;
+      if (d >= radius + 0.6) {
+        EXPECT_EQ(p, kBackground) << col << "," << row;
+        ++outside;
+      } else if (d <= radius - 0.6) {
+        EXPECT_GT(distance(p, kBackground), 100) << col << "," << row;
+        ++inside;
+      } else if (std::abs(d - radius) < 0.15) {
+        // Half covered: about halfway between the outline and white, channel by channel (within 20 %).
+        for (auto [got, a, b] : {std::tuple{p.r, edge.r, kBackground.r}, {p.g, edge.g, kBackground.g},
+                                 {p.b, edge.b, kBackground.b}}) {
+          EXPECT_NEAR(got, 0.5 * (a + b), 0.2 * (b - a) + 2) << col << "," << row;
+        }
+        ++on_rim;
+      }
     }
-    int n = 0;
-    for (int v : seen) n += v;
-    return n;
-  };
-  EXPECT_GT(shades(3), 6);
-  EXPECT_LE(shades(1), 3);
+  }
+  EXPECT_GT(outside, 1000);
+  EXPECT_GT(inside, 1000);
+  EXPECT_GT(on_rim, 20);
+  int shades = 0;
+  for (int x : seen) shades += x;
+  EXPECT_GT(shades, 6);
 }
 
 // --- files ---
@@ -586,7 +611,7 @@ TEST(RenderCost, FrameOf1000DisksAt1280x720) {
   }
   for (int i = 0; i < 50; ++i) s.segments.push_back({2.0 * i, -1, 2.0 * (i + 1), -1, 0, -1e5});
   const View v = whole_domain_view(s, 1280, 720);
-  for (int ss : {3, 2}) {
+  for (int ss : {1, 2}) {
     FrameRenderer r(1280, 720, ss);
     for (bool vectors : {false, true}) {
       RenderStyle style;
