@@ -17,6 +17,8 @@
 
 extern char** environ;
 
+#include "yuv420.h"
+
 namespace debrisbox {
 namespace {
 
@@ -90,12 +92,14 @@ VideoEncoder::VideoEncoder(std::filesystem::path output, int width, int height, 
   log_ = dir / (output_.stem().string() + ".tmp.log");
 
   const std::string size = std::to_string(width) + "x" + std::to_string(height);
+  // The frames arrive as I420 (yuv420.h), BT.709 at limited range, and the stream is tagged so.
   std::vector<std::string> args = {"ffmpeg", "-y", "-loglevel", "error", "-f", "rawvideo", "-pixel_format",
-                                   "rgb24", "-video_size", size, "-framerate", format_fps(fps), "-i", "-",
+                                   "yuv420p", "-video_size", size, "-framerate", format_fps(fps), "-i", "-",
                                    "-c:v", "libx264"};
   if (!preset.empty()) args.insert(args.end(), {"-preset", preset});
   // -f mp4: the format must not depend on the file name's extension.
-  args.insert(args.end(), {"-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4", temp_.string()});
+  args.insert(args.end(), {"-pix_fmt", "yuv420p", "-colorspace", "bt709", "-color_primaries", "bt709", "-color_trc",
+                           "bt709", "-color_range", "tv", "-movflags", "+faststart", "-f", "mp4", temp_.string()});
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -160,9 +164,10 @@ void VideoEncoder::add_frame(const std::uint8_t* rgb, std::size_t size) {
                                 " bytes, expected " + std::to_string(expected));
   }
   if (pipe_fd_ < 0) throw std::runtime_error("video " + output_.string() + ": already closed");
+  rgb_to_i420(rgb, width_, height_, yuv_);
   SigpipeBlock block;
-  const auto* p = rgb;
-  std::size_t left = size;
+  const auto* p = yuv_.data();
+  std::size_t left = yuv_.size();
   while (left > 0) {
     const ssize_t n = ::write(pipe_fd_, p, left);
     if (n < 0 && errno == EINTR) continue;

@@ -1,4 +1,5 @@
-// An H.264 MP4 (yuv420p, +faststart: plays in browsers) made by piping raw RGB frames into Debian's ffmpeg.
+// An H.264 MP4 (yuv420p, +faststart: plays in browsers) made by piping frames into Debian's ffmpeg (converted
+// from RGB to I420 here: yuv420.h).
 // ffmpeg runs as a child process, so encoding also runs in parallel with whoever produces the frames.
 // The video appears at its path only when close() succeeds (written as OUT.tmp.mp4, then renamed).
 #pragma once
@@ -46,6 +47,7 @@ class VideoEncoder {
   int frames_ = 0;
   int pipe_fd_ = -1;  // ffmpeg's stdin
   pid_t pid_ = -1;
+  std::vector<std::uint8_t> yuv_;  // the frame being piped, converted (reused)
 };
 
 }  // namespace debrisbox
