@@ -1,5 +1,10 @@
 #include "frame_worker.h"
 
+#include <pthread.h>
+#include <sched.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -34,6 +39,7 @@ FrameWorker::FrameWorker(std::filesystem::path output_dir, std::filesystem::path
   if (!choose_view_) throw std::invalid_argument("FrameWorker: no view chooser");
   if (!(fps_ > 0)) throw std::invalid_argument("FrameWorker: frame rate must be > 0");
   if (options_.queue_capacity == 0) options_.queue_capacity = 1;
+  caller_cpu_ = sched_getcpu();
   thread_ = std::thread([this] { run(); });
 }
 
@@ -95,11 +101,28 @@ void FrameWorker::finish() {
 }
 
 void FrameWorker::run() {
+  pthread_setname_np(pthread_self(), "frames");  // as top and perf show it
+  if (options_.spare_caller_cpu && caller_cpu_ >= 0) {
+    // Off the CPU that the caller (the simulation) ran on when it made this worker, if any other is allowed:
+    // measured on two cores, the simulation ran 25 % slower when the scheduler moved it around the
+    // renderer's threads, and 3 % slower with them kept off its CPU. Inherited by llvmpipe's threads
+    // and ffmpeg.
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    if (sched_getaffinity(0, sizeof set, &set) == 0 && CPU_ISSET(caller_cpu_, &set) && CPU_COUNT(&set) > 1) {
+      CPU_CLR(caller_cpu_, &set);
+      sched_setaffinity(0, sizeof set, &set);
+    }
+  }
+  // Linux keeps a niceness per thread (setpriority with this thread's id changes only this thread); a
+  // failure (e.g. a lower niceness without the right) leaves the priority as it was.
+  if (options_.nice != 0) ::setpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()), options_.nice);
   // Owned by this thread: the OSMesa context is made current here, and an encoder left without close()
   // (failure, abandon) removes its partial file when it goes out of scope.
   std::unique_ptr<FrameRenderer> renderer;
   std::unique_ptr<VideoEncoder> video;
   int written = 0;
+  std::vector<std::uint8_t> rgb;  // the frame, reused
   try {
     while (true) {
       FrameSnapshot snap;
@@ -123,7 +146,7 @@ void FrameWorker::run() {
                                                  options_.x264_preset);
         }
       }
-      const auto rgb = renderer->render(snap, view, style_);
+      renderer->render(snap, view, style_, rgb);
       const double t_render = seconds_since(t0);
 
       t0 = std::chrono::steady_clock::now();
@@ -133,6 +156,7 @@ void FrameWorker::run() {
       t0 = std::chrono::steady_clock::now();
       if (video) video->add_frame(rgb);
       const double t_video = seconds_since(t0);
+      if (options_.after_frame) options_.after_frame(snap);
       ++written;
       std::lock_guard lock(mutex_);
       stats_.frames = written;

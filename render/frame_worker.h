@@ -25,12 +25,22 @@ class FrameWorker {
 
   struct Options {
     std::size_t queue_capacity = 4;  // snapshots waiting at most
-    int supersample = 3;             // FrameRenderer's anti-aliasing factor
+    int supersample = 1;             // FrameRenderer's supersampling (edges are smooth without it)
     bool fast_png = true;            // quicker, somewhat larger PNGs (see write_png)
-    // libx264's preset: "veryfast" takes half the CPU of ffmpeg's default ("medium", ~50 ms a 1280x720 frame
-    // of a flow) for slightly larger files; the encoder competes with the simulation for cores.
-    std::string x264_preset = "veryfast";
+    // libx264's preset. The encoder competes with the simulation for cores: for the 401 frames of
+    // debris_flow.json (960x540), "ultrafast" took 1.1 s of CPU against 2.5 s for "veryfast" (and more for
+    // ffmpeg's default "medium"), for a file 3.3 times as large (5.9 MB).
+    std::string x264_preset = "ultrafast";
     int first_index = 0;             // number of the first PNG (e.g. to continue a resumed run's frames)
+    // Niceness of the worker thread, inherited by the threads it starts (llvmpipe's) and by ffmpeg: at 10 the
+    // simulation keeps its core and rendering takes what is left; 0 keeps the caller's priority.
+    int nice = 10;
+    // Keep the worker (and the threads and processes it starts) off the CPU its creator runs on, when the
+    // process may use another one: the simulation thread keeps a core to itself.
+    bool spare_caller_cpu = true;
+    // Called on the worker thread with each snapshot once its frame is written (e.g. to archive it); an
+    // exception from it fails the worker like a rendering error.
+    std::function<void(const FrameSnapshot&)> after_frame;
   };
 
   // Time spent by the worker and by the producer, for measuring the overhead of rendering.
@@ -83,6 +93,7 @@ class FrameWorker {
   bool finished_ = false;
   std::exception_ptr error_;
   Stats stats_;
+  int caller_cpu_ = -1;  // the CPU the constructor ran on
   std::thread thread_;
 };
 
