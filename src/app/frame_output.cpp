@@ -4,8 +4,6 @@
 #include <cmath>
 #include <cstdio>
 
-#include "io/atomic_file.h"
-#include "io/binary_stream.h"
 #include "render/radius_classes.h"
 #include "render/view.h"
 
@@ -28,59 +26,6 @@ FrameSnapshot make_frame_snapshot(const Simulation& sim, const RadiusClasses& cl
                           sim.segment_force_y()[k]});
   }
   return f;
-}
-
-void write_frame_snapshots(const fs::path& path, const std::vector<FrameSnapshot>& frames) {
-  BinaryWriter w;
-  w.str("debrisbox-frames-1");
-  w.u64(frames.size());
-  for (const FrameSnapshot& s : frames) {
-    w.f64(s.time);
-    w.u64(s.disks.size());
-    for (const FrameDisk& d : s.disks) {
-      for (double v : {d.x, d.y, d.r, d.vx, d.vy}) w.f64(v);
-      w.i32(d.radius_class);
-    }
-    w.u64(s.segments.size());
-    for (const FrameSegment& g : s.segments) {
-      for (double v : {g.ax, g.ay, g.bx, g.by, g.fx, g.fy}) w.f64(v);
-    }
-  }
-  write_file_atomically(path, w.bytes());
-}
-
-std::vector<FrameSnapshot> read_frame_snapshots(const fs::path& path) {
-  const std::string bytes = read_file(path);
-  BinaryReader r(bytes, path.string());
-  if (r.str() != "debrisbox-frames-1") throw std::runtime_error(path.string() + ": not a debrisbox snapshots file");
-  const auto count = [&](std::size_t record) {
-    const std::uint64_t n = r.u64();
-    if (n > r.remaining() / record) throw std::runtime_error(path.string() + ": truncated snapshots file");
-    return static_cast<std::size_t>(n);
-  };
-  std::vector<FrameSnapshot> frames(count(24));
-  for (FrameSnapshot& s : frames) {
-    s.time = r.f64();
-    s.disks.resize(count(44));
-    for (FrameDisk& d : s.disks) {
-      d.x = r.f64();
-      d.y = r.f64();
-      d.r = r.f64();
-      d.vx = r.f64();
-      d.vy = r.f64();
-      d.radius_class = r.i32();
-    }
-    s.segments.resize(count(48));
-    for (FrameSegment& g : s.segments) {
-      g.ax = r.f64();
-      g.ay = r.f64();
-      g.bx = r.f64();
-      g.by = r.f64();
-      g.fx = r.f64();
-      g.fy = r.f64();
-    }
-  }
-  return frames;
 }
 
 RenderStyle frame_style(const FrameSettings& f, const RadiusClasses& classes) {
@@ -128,8 +73,9 @@ FrameWorker::ViewChooser frame_view(const FrameSettings& f, Vec2d dir) {
   return [f, rotation](const FrameSnapshot& s) { return whole_domain_view(s, f.width, f.height, 0.05, rotation); };
 }
 
-FrameOutput::FrameOutput(const Scene& scene, const fs::path& out_dir, Vec2d dir, double boulder_radius)
-    : dir_(out_dir) {
+FrameOutput::FrameOutput(const Scene& scene, const fs::path& out_dir, Vec2d dir, double boulder_radius,
+                         const std::string& provenance)
+    : dir_(out_dir), archive_(std::make_unique<SnapshotArchiveWriter>(out_dir / "snapshots.bin", provenance)) {
   // The generator's boulders, and only they, form the last class (log-normal radii are clipped below them).
   classes_.boulder_radius = boulder_radius;
   const FrameSettings& f = *scene.output.frames;
@@ -137,7 +83,7 @@ FrameOutput::FrameOutput(const Scene& scene, const fs::path& out_dir, Vec2d dir,
   video_ = f.video ? out_dir / (scene.name + ".mp4") : fs::path();
   FrameWorker::Options options;
   options.queue_capacity = 16;
-  options.supersample = 2;  // 2x2 supersampling: smooth edges at half the cost of 3x3
+  options.after_frame = [archive = archive_.get()](const FrameSnapshot& s) { archive->append(s); };
   worker_ = std::make_unique<FrameWorker>(out_dir, video_, f.fps, frame_view(f, dir), frame_style(f, classes_), options);
 }
 
@@ -145,14 +91,12 @@ FrameOutput::~FrameOutput() = default;
 
 void FrameOutput::maybe_capture(const Simulation& sim, std::int64_t steps) {
   if (steps % every_ != 0) return;
-  FrameSnapshot snap = make_frame_snapshot(sim, classes_);
-  saved_.push_back(snap);
-  worker_->submit(std::move(snap));
+  worker_->submit(make_frame_snapshot(sim, classes_));
 }
 
 FrameWorker::Stats FrameOutput::finish() {
-  write_frame_snapshots(dir_ / "snapshots.bin", saved_);
   worker_->finish();
+  archive_->commit();
   return worker_->stats();
 }
 

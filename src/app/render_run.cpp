@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/frame_output.h"
+#include "app/snapshot_archive.h"
 #include "app/run_scene.h"
 #include "io/atomic_file.h"
 
@@ -15,8 +16,10 @@ namespace fs = std::filesystem;
 
 int render_command(const RenderOptions& o) {
   const fs::path run(o.run_dir);
-  std::vector<FrameSnapshot> frames;
   FrameSettings f;
+  // Radius classes were fixed when the run saved its snapshots; only their labels are needed here.
+  RadiusClasses classes;
+  std::int64_t frame_count = 0;
   std::string name = "render";
   Vec2d dir{1.0, 0.0};
   try {
@@ -49,7 +52,19 @@ int render_command(const RenderOptions& o) {
         f.window_max = {j["window"]["max"][0], j["window"]["max"][1]};
       }
     }
-    frames = read_frame_snapshots(run / "snapshots.bin");
+    // A first pass reads the whole file, so that a damaged one is bad input before anything is drawn.
+    SnapshotArchiveReader reader(run / "snapshots.bin");
+    int top = 0;
+    double boulder = 0.0;
+    while (const auto s = reader.next()) {
+      for (const FrameDisk& d : s->disks) {
+        if (d.radius_class > top || (d.radius_class == top && d.r > boulder)) boulder = d.r;
+        top = std::max(top, d.radius_class);
+      }
+      ++frame_count;
+    }
+    if (top > static_cast<int>(classes.upper.size())) classes.boulder_radius = boulder;
+    if (frame_count == 0) throw std::runtime_error((run / "snapshots.bin").string() + " holds no frames");
   } catch (const std::exception& e) {
     std::cerr << "error: " << o.run_dir << ": " << e.what()
               << " (render needs a finished run whose scene asked for frames)\n";
@@ -83,21 +98,20 @@ int render_command(const RenderOptions& o) {
   f.force_vectors = f.force_vectors || o.force_vectors;
   const fs::path out = o.output_dir.empty() ? run / "render" : fs::path(o.output_dir);
   try {
-    // The classes were fixed when the run saved its snapshots; only their labels are needed here.
-    RadiusClasses classes;
-    int top = 0;
-    double boulder = 0.0;
-    for (const FrameSnapshot& s : frames) {
-      for (const FrameDisk& d : s.disks) {
-        if (d.radius_class > top || (d.radius_class == top && d.r > boulder)) boulder = d.r;
-        top = std::max(top, d.radius_class);
-      }
-    }
-    if (top > static_cast<int>(classes.upper.size())) classes.boulder_radius = boulder;
-    FrameWorker worker(out, out / (name + ".mp4"), f.fps, frame_view(f, dir), frame_style(f, classes));
-    for (FrameSnapshot& s : frames) worker.submit(std::move(s));
+    // Nothing else runs: the worker may use every core, and a slower x264 preset makes a smaller video.
+    FrameWorker::Options options;
+    options.nice = 0;
+    options.spare_caller_cpu = false;
+    options.x264_preset = "veryfast";
+    FrameWorker worker(out, out / (name + ".mp4"), f.fps, frame_view(f, dir), frame_style(f, classes), options);
+    SnapshotArchiveReader reader(run / "snapshots.bin");
+    while (auto s = reader.next()) worker.submit(std::move(*s));
     worker.finish();
-    std::printf("%d frames and %s\n", worker.stats().frames, (out / (name + ".mp4")).string().c_str());
+    const FrameWorker::Stats st = worker.stats();
+    const double per = 1000.0 / std::max(1, st.frames);
+    std::printf("%d frames and %s (per frame: drawing %.1f ms, PNG %.1f ms, video %.1f ms)\n", st.frames,
+                (out / (name + ".mp4")).string().c_str(), st.render_seconds * per, st.png_seconds * per,
+                st.video_seconds * per);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;

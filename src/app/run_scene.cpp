@@ -216,7 +216,7 @@ RunOutcome run_one(const RunRequest& req) {
   std::unique_ptr<FrameOutput> frames;
   if (req.top && req.render && scene.output.frames) {
     const auto& gen = plan.chain.front().particles.generator;
-    frames = std::make_unique<FrameOutput>(scene, req.out_dir, push, gen ? gen->boulder_radius : 0.0);
+    frames = std::make_unique<FrameOutput>(scene, req.out_dir, push, gen ? gen->boulder_radius : 0.0, prov);
   }
   std::int64_t removed_total = removed0;
   const auto write_series = [&] {

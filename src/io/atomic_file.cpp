@@ -87,23 +87,42 @@ void sync_directory(const fs::path& directory) {
 
 }  // namespace
 
-void write_file_atomically(const fs::path& path, std::string_view contents) {
-  if (!path.has_filename()) fail(path, "write", EISDIR);
-  const fs::path directory = path.parent_path();
-  create_parent_directories(directory);
+AtomicFileWriter::AtomicFileWriter(fs::path path) : path_(std::move(path)) {
+  if (!path_.has_filename()) fail(path_, "write", EISDIR);
+  create_parent_directories(path_.parent_path());
+  temp_ = path_.parent_path() / ("." + path_.filename().string() + ".tmp." + std::to_string(::getpid()));
+  fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd_ < 0) fail(temp_, "create", errno);
+}
 
-  const fs::path temp =
-      directory / ("." + path.filename().string() + ".tmp." + std::to_string(::getpid()));
-  FileDescriptor fd(::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644));
-  if (fd.get() < 0) fail(temp, "create", errno);
-  TempFileGuard guard(temp);
+AtomicFileWriter::~AtomicFileWriter() {
+  if (fd_ >= 0) {
+    ::close(fd_);
+    ::unlink(temp_.c_str());
+  }
+}
 
-  write_all(fd.get(), contents, temp);
-  if (::fsync(fd.get()) != 0) fail(temp, "fsync", errno);
-  if (::close(fd.release()) != 0) fail(temp, "close", errno);
-  if (::rename(temp.c_str(), path.c_str()) != 0) fail(path, "replace", errno);
+void AtomicFileWriter::write(std::string_view bytes) {
+  if (fd_ < 0) fail(path_, "write (already committed)", EBADF);
+  write_all(fd_, bytes, temp_);
+}
+
+void AtomicFileWriter::commit() {
+  if (fd_ < 0) fail(path_, "commit (already committed)", EBADF);
+  FileDescriptor fd(fd_);
+  fd_ = -1;
+  TempFileGuard guard(temp_);
+  if (::fsync(fd.get()) != 0) fail(temp_, "fsync", errno);
+  if (::close(fd.release()) != 0) fail(temp_, "close", errno);
+  if (::rename(temp_.c_str(), path_.c_str()) != 0) fail(path_, "replace", errno);
   guard.disarm();
-  sync_directory(directory);
+  sync_directory(path_.parent_path());
+}
+
+void write_file_atomically(const fs::path& path, std::string_view contents) {
+  AtomicFileWriter file(path);
+  file.write(contents);
+  file.commit();
 }
 
 std::string read_file(const fs::path& path) {

@@ -14,6 +14,25 @@ namespace debrisbox {
 // thrown naming the path and the system error.
 void write_file_atomically(const std::filesystem::path& path, std::string_view contents);
 
+// A file written piece by piece with the same guarantee: the pieces go to the temporary file, and only
+// commit() (fsync, rename) makes them appear at `path`; destroyed without commit(), it leaves no file and
+// the old one untouched. Errors throw std::runtime_error naming the file and the system error.
+class AtomicFileWriter {
+ public:
+  explicit AtomicFileWriter(std::filesystem::path path);
+  ~AtomicFileWriter();
+  AtomicFileWriter(const AtomicFileWriter&) = delete;
+  AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+
+  void write(std::string_view bytes);
+  void commit();
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_, temp_;
+  int fd_ = -1;
+};
+
 // The whole file as bytes. Throws std::runtime_error naming the path when it cannot be read.
 std::string read_file(const std::filesystem::path& path);
 

@@ -24,6 +24,13 @@ void BinaryWriter::f64(double value) {
   u64(bits);
 }
 
+void BinaryWriter::f32(float value) {
+  static_assert(sizeof(float) == sizeof(std::uint32_t));
+  std::uint32_t bits;
+  std::memcpy(&bits, &value, sizeof bits);
+  u32(bits);
+}
+
 void BinaryWriter::str(std::string_view text) {
   u64(text.size());
   bytes_.append(text);
@@ -51,6 +58,13 @@ std::uint8_t BinaryReader::u8() { return static_cast<std::uint8_t>(little_endian
 std::uint32_t BinaryReader::u32() { return static_cast<std::uint32_t>(little_endian(4)); }
 std::int32_t BinaryReader::i32() { return static_cast<std::int32_t>(u32()); }
 std::uint64_t BinaryReader::u64() { return little_endian(8); }
+
+float BinaryReader::f32() {
+  const std::uint32_t bits = u32();
+  float value;
+  std::memcpy(&value, &bits, sizeof value);
+  return value;
+}
 
 double BinaryReader::f64() {
   const std::uint64_t bits = u64();

@@ -24,6 +24,7 @@ class BinaryWriter {
   void i32(std::int32_t value);  // two's complement, as u32
   void u64(std::uint64_t value);
   void f64(double value);        // the IEEE-754 bits, so -0.0, denormals and NaN payloads survive
+  void f32(float value);         // likewise, single precision
   void str(std::string_view text);  // u64 length, then the bytes
 
   // u64 element count, then the elements.
@@ -34,6 +35,7 @@ class BinaryWriter {
   }
 
   const std::string& bytes() const { return bytes_; }
+  void clear() { bytes_.clear(); }  // keeps the capacity, for writers that flush record by record
 
  private:
   void put(double value) { f64(value); }
@@ -56,6 +58,7 @@ class BinaryReader {
   std::int32_t i32();
   std::uint64_t u64();
   double f64();
+  float f32();
   std::string str();
 
   template <BinaryElement T>

@@ -14,6 +14,7 @@
 #include "io/atomic_file.h"
 #include "io/binary_stream.h"
 #include "io/content_hash.h"
+#include "io/mapped_file.h"
 
 namespace debrisbox {
 namespace {
@@ -92,6 +93,39 @@ TEST_F(AtomicFileTest, FailedRenameKeepsTargetAndRemovesTempFile) {
   EXPECT_EQ(entries(dir_), std::vector<std::string>{"target"});
 }
 
+TEST_F(AtomicFileTest, StreamedFileAppearsOnlyOnCommit) {
+  write_file_atomically(dir_ / "log.bin", "old");
+  {
+    AtomicFileWriter w(dir_ / "log.bin");
+    w.write("one ");
+    w.write("two");
+    EXPECT_EQ(read_file(dir_ / "log.bin"), "old");  // the old file until commit
+    w.commit();
+    EXPECT_THROW(w.write("late"), std::runtime_error);
+  }
+  EXPECT_EQ(read_file(dir_ / "log.bin"), "one two");
+  {
+    AtomicFileWriter w(dir_ / "log.bin");
+    w.write("abandoned");
+  }  // no commit: nothing changes, no temporary is left
+  EXPECT_EQ(read_file(dir_ / "log.bin"), "one two");
+  EXPECT_EQ(entries(dir_), std::vector<std::string>{"log.bin"});
+}
+
+TEST_F(AtomicFileTest, MappedFileShowsTheBytes) {
+  const std::string contents("mapped\0bytes", 12);
+  write_file_atomically(dir_ / "m.bin", contents);
+  write_file_atomically(dir_ / "empty.bin", "");
+  EXPECT_EQ(MappedFile(dir_ / "m.bin").bytes(), contents);
+  EXPECT_EQ(MappedFile(dir_ / "empty.bin").bytes(), "");
+  try {
+    MappedFile missing(dir_ / "missing.bin");
+    FAIL() << "expected std::runtime_error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("missing.bin"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(AtomicFileTest, ReadingMissingFileNamesThePath) {
   const fs::path missing = dir_ / "missing.txt";
   try {
@@ -142,12 +176,15 @@ TEST(BinaryStream, RoundTripsScalarsBitExactly) {
       -std::numeric_limits<double>::denorm_min() * 12345.0,
       std::numeric_limits<double>::infinity(), from_bits(0x7ff8000000000123ull),  // NaN payload
       from_bits(0xfff0000000000001ull)};                                          // signalling NaN
+  const std::vector<float> floats = {0.0f, -0.0f, 1.0f / 3.0f, std::numeric_limits<float>::denorm_min(),
+                                     -std::numeric_limits<float>::infinity()};
   BinaryWriter w;
   w.u8(0xab);
   w.u32(0xdeadbeefu);
   w.i32(-123456);
   w.u64(0x0123456789abcdefull);
   for (double d : doubles) w.f64(d);
+  for (float f : floats) w.f32(f);
   w.str("hello\0world");
   w.str("");
 
@@ -159,6 +196,10 @@ TEST(BinaryStream, RoundTripsScalarsBitExactly) {
   for (double d : doubles) {
     const double back = r.f64();
     EXPECT_EQ(std::memcmp(&back, &d, sizeof d), 0) << std::hex << bits_of(d);
+  }
+  for (float f : floats) {
+    const float back = r.f32();
+    EXPECT_EQ(std::memcmp(&back, &f, sizeof f), 0) << f;
   }
   EXPECT_EQ(r.str(), "hello");  // a const char* literal stops at the NUL
   EXPECT_EQ(r.str(), "");
