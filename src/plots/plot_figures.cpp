@@ -7,13 +7,16 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <filesystem>
+#include <future>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
+#include <thread>
 #include <utility>
 
 #include "io/atomic_file.h"
@@ -647,10 +650,31 @@ void replace_all(std::string& s, const std::string& from, const std::string& to)
   }
 }
 
+// One gnuplot process per figure, as many at once as there are cores (each mostly waits for its own
+// start-up: 80 ms of a 4-figure run's 320 ms, one at a time). The first failure, in figure order, is thrown
+// once all have finished.
 std::vector<PlotResult> render_all(const fs::path& plots_dir, const std::vector<Figure>& figures, int width,
                                    int height) {
+  const std::size_t batch = std::max(1u, std::thread::hardware_concurrency());
+  std::vector<std::future<PlotResult>> pending;
   std::vector<PlotResult> out;
-  for (const Figure& f : figures) out.push_back(render_gnuplot(plots_dir.string(), f.name, f.body, width, height));
+  std::exception_ptr first_error;
+  for (std::size_t start = 0; start < figures.size(); start += batch) {
+    pending.clear();
+    for (std::size_t i = start; i < std::min(figures.size(), start + batch); ++i) {
+      pending.push_back(std::async(std::launch::async, [&, i] {
+        return render_gnuplot(plots_dir.string(), figures[i].name, figures[i].body, width, height);
+      }));
+    }
+    for (auto& p : pending) {
+      try {
+        out.push_back(p.get());
+      } catch (...) {
+        if (!first_error) first_error = std::current_exception();
+      }
+    }
+  }
+  if (first_error) std::rethrow_exception(first_error);
   return out;
 }
 
