@@ -279,6 +279,15 @@ GLuint make_program() {
 // W x H image. S is a template parameter so that the inner loops unroll (3x faster than a run-time S).
 template <int S>
 void box_filter(const std::uint8_t* rgba, int W, int H, std::uint8_t* rgb) {
+  if constexpr (S == 1) {  // no averaging: a copy that drops alpha and flips the rows
+    const std::size_t w = static_cast<std::size_t>(W);
+    for (int j = 0; j < H; ++j) {
+      const std::uint8_t* src = rgba + static_cast<std::size_t>(H - 1 - j) * w * 4;
+      std::uint8_t* dst = rgb + static_cast<std::size_t>(j) * w * 3;
+      for (std::size_t i = 0; i < w; ++i) dst[3 * i] = src[4 * i], dst[3 * i + 1] = src[4 * i + 1], dst[3 * i + 2] = src[4 * i + 2];
+    }
+    return;
+  }
   const std::size_t stride = static_cast<std::size_t>(W) * S * 4;
   const int Hs = H * S;
   std::vector<std::uint32_t> acc(static_cast<std::size_t>(W) * 3);
@@ -310,6 +319,8 @@ struct FrameRenderer::Impl {
   OSMesaContext context = nullptr;
   bool bound = false;  // buffer made current with context (at the current size)
   std::vector<std::uint8_t> buffer;  // RGBA, (width*ss) x (height*ss), bottom row first (GL's order)
+  std::vector<std::uint8_t> frame;   // the RGB image, top row first
+  // (OSMesa's OSMESA_RGB format would save the conversion, but Mesa 22's llvmpipe garbles frames in it.)
   TextRenderer text;
   GLuint program = 0;
   Mesh scene, overlay;
@@ -366,13 +377,11 @@ int FrameRenderer::supersample() const { return impl_->ss; }
 
 std::vector<std::uint8_t> FrameRenderer::render(const FrameSnapshot& snap, const View& view,
                                                 const RenderStyle& style) {
-  std::vector<std::uint8_t> out;
-  render(snap, view, style, out);
-  return out;
+  return draw(snap, view, style);
 }
 
-void FrameRenderer::render(const FrameSnapshot& snap, const View& view, const RenderStyle& style,
-                           std::vector<std::uint8_t>& out) {
+const std::vector<std::uint8_t>& FrameRenderer::draw(const FrameSnapshot& snap, const View& view,
+                                                     const RenderStyle& style) {
   Impl& m = *impl_;
   if (view.width_px != m.width || view.height_px != m.height) {
     throw std::invalid_argument("view of " + std::to_string(view.width_px) + "x" + std::to_string(view.height_px) +
@@ -434,10 +443,12 @@ void FrameRenderer::render(const FrameSnapshot& snap, const View& view, const Re
     const double w = std::min(1.0 * s * unit, 0.2 * r);
     mesh.outlined_disk(gx, gy, r, r - w, fill, outline_of(fill));
   }
-  // Walls as chains: consecutive elements that share an end point are one polyline.
+  // Walls as chains: consecutive elements that share an end point are one polyline. Elements wholly
+  // outside the frame end a chain and are left out (a front close-up shows a tenth of a long bed).
   {
     std::vector<Mesh::Point> chain;
     const double wall_w = 3.0 * s * unit;
+    const double margin = wall_w + 2 * s;
     auto flush = [&] {
       const bool closed = chain.size() > 3 && std::hypot(chain.front().x - chain.back().x,
                                                          chain.front().y - chain.back().y) < 1e-3;
@@ -448,6 +459,11 @@ void FrameRenderer::render(const FrameSnapshot& snap, const View& view, const Re
     for (const auto& g : snap.segments) {
       const auto [ax, ay] = world(g.ax, g.ay);
       const auto [bx, by] = world(g.bx, g.by);
+      if (std::max(ax, bx) < -margin || std::min(ax, bx) > Ws + margin || std::max(ay, by) < -margin ||
+          std::min(ay, by) > Hs + margin) {
+        flush();
+        continue;
+      }
       if (!chain.empty() && std::hypot(chain.back().x - ax, chain.back().y - ay) > 1e-3) flush();
       if (chain.empty()) chain.push_back({ax, ay});
       chain.push_back({bx, by});
@@ -607,6 +623,7 @@ void FrameRenderer::render(const FrameSnapshot& snap, const View& view, const Re
   glFinish();
 
   // --- read back: box-filter s x s blocks, flipping GL's bottom-up rows to top-down ---
+  std::vector<std::uint8_t>& out = m.frame;
   out.resize(static_cast<std::size_t>(W) * static_cast<std::size_t>(H) * 3);
   switch (s) {
     case 1: box_filter<1>(m.buffer.data(), W, H, out.data()); break;
@@ -616,6 +633,7 @@ void FrameRenderer::render(const FrameSnapshot& snap, const View& view, const Re
   }
 
   for (const auto& l : labels) text.draw(out.data(), W, H, l.text, l.x, l.y_top, l.size, l.colour);
+  return out;
 }
 
 }  // namespace debrisbox

@@ -48,9 +48,8 @@ class FrameRenderer {
   // The frame as width*height*3 bytes, RGB, rows top to bottom. The view's pixel size must be the
   // renderer's (std::invalid_argument otherwise). Call from one thread at a time.
   std::vector<std::uint8_t> render(const FrameSnapshot& snapshot, const View& view, const RenderStyle& style);
-  // The same into `rgb`, resized to the frame (a buffer reused from frame to frame is never reallocated).
-  void render(const FrameSnapshot& snapshot, const View& view, const RenderStyle& style,
-              std::vector<std::uint8_t>& rgb);
+  // The same without a copy: the renderer's own image, valid until the next call.
+  const std::vector<std::uint8_t>& draw(const FrameSnapshot& snapshot, const View& view, const RenderStyle& style);
 
   int width() const;
   int height() const;

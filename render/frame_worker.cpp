@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -39,6 +40,11 @@ FrameWorker::FrameWorker(std::filesystem::path output_dir, std::filesystem::path
   if (!choose_view_) throw std::invalid_argument("FrameWorker: no view chooser");
   if (!(fps_ > 0)) throw std::invalid_argument("FrameWorker: frame rate must be > 0");
   if (options_.queue_capacity == 0) options_.queue_capacity = 1;
+  // llvmpipe rasterises on the drawing thread instead of handing each frame to helper threads (unless the
+  // user set LP_NUM_THREADS): measured on debris_flow.json's frames, 2.8 ms a frame against 4.0-4.5 ms with
+  // llvmpipe's default of one thread per core. Set here, before this worker's thread (or any other of
+  // debrisbox's) exists, as llvmpipe reads it when the first context is made.
+  ::setenv("LP_NUM_THREADS", "0", 0);
   caller_cpu_ = sched_getcpu();
   thread_ = std::thread([this] { run(); });
 }
@@ -122,7 +128,6 @@ void FrameWorker::run() {
   std::unique_ptr<FrameRenderer> renderer;
   std::unique_ptr<VideoEncoder> video;
   int written = 0;
-  std::vector<std::uint8_t> rgb;  // the frame, reused
   try {
     while (true) {
       FrameSnapshot snap;
@@ -146,7 +151,7 @@ void FrameWorker::run() {
                                                  options_.x264_preset);
         }
       }
-      renderer->render(snap, view, style_, rgb);
+      const std::vector<std::uint8_t>& rgb = renderer->draw(snap, view, style_);
       const double t_render = seconds_since(t0);
 
       t0 = std::chrono::steady_clock::now();

@@ -1,5 +1,6 @@
 #include "yuv420.h"
 
+#include <array>
 #include <cstddef>
 
 namespace debrisbox {
@@ -20,28 +21,57 @@ Yuv bt709_limited(int r, int g, int b) {
           128 + ((kVr * r + kVg * g + kVb * b + kHalf) >> 16)};
 }
 
+namespace {
+
+// Luma as three table lookups (the products, with the offset and rounding folded into the red table).
+struct LumaTables {
+  std::array<int, 256> r, g, b;
+};
+const LumaTables& luma_tables() {
+  static const LumaTables t = [] {
+    LumaTables t{};
+    for (int i = 0; i < 256; ++i) t.r[i] = kYr * i + kHalf + (16 << 16), t.g[i] = kYg * i, t.b[i] = kYb * i;
+    return t;
+  }();
+  return t;
+}
+
+std::uint32_t rgb_bits(const std::uint8_t* p) { return p[0] | (p[1] << 8) | (p[2] << 16); }
+
+}  // namespace
+
 void rgb_to_i420(const std::uint8_t* rgb, int width, int height, std::vector<std::uint8_t>& yuv) {
   const auto w = static_cast<std::size_t>(width), h = static_cast<std::size_t>(height);
   yuv.resize(w * h * 3 / 2);
   std::uint8_t* yp = yuv.data();
   std::uint8_t* up = yp + w * h;
   std::uint8_t* vp = up + (w / 2) * (h / 2);
-  for (std::size_t j = 0; j < h; ++j) {
-    const std::uint8_t* s = rgb + j * w * 3;
-    std::uint8_t* d = yp + j * w;
-    for (std::size_t i = 0; i < w; ++i, s += 3) {
-      d[i] = static_cast<std::uint8_t>(16 + ((kYr * s[0] + kYg * s[1] + kYb * s[2] + kHalf) >> 16));
-    }
-  }
+  const LumaTables& t = luma_tables();
+  auto luma = [&t](const std::uint8_t* p) { return static_cast<std::uint8_t>((t.r[p[0]] + t.g[p[1]] + t.b[p[2]]) >> 16); };
+  // One pass over each pair of rows: the luma of a 2x2 block's pixels and the block's chroma, so that the
+  // frame is read once. Most blocks of a frame are one colour (background, disk interiors): those are
+  // converted once.
   for (std::size_t j = 0; j < h / 2; ++j) {
     const std::uint8_t* a = rgb + 2 * j * w * 3;
     const std::uint8_t* b = a + w * 3;
+    std::uint8_t* ya = yp + 2 * j * w;
+    std::uint8_t* yb = ya + w;
+    std::uint8_t* u = up + j * (w / 2);
+    std::uint8_t* v = vp + j * (w / 2);
     for (std::size_t i = 0; i < w / 2; ++i, a += 6, b += 6) {
+      const std::uint32_t c = rgb_bits(a);
+      if (rgb_bits(a + 3) == c && rgb_bits(b) == c && rgb_bits(b + 3) == c) {
+        ya[2 * i] = ya[2 * i + 1] = yb[2 * i] = yb[2 * i + 1] = luma(a);
+        u[i] = static_cast<std::uint8_t>(128 + ((kUr * a[0] + kUg * a[1] + kUb * a[2] + kHalf) >> 16));
+        v[i] = static_cast<std::uint8_t>(128 + ((kVr * a[0] + kVg * a[1] + kVb * a[2] + kHalf) >> 16));
+        continue;
+      }
+      ya[2 * i] = luma(a), ya[2 * i + 1] = luma(a + 3);
+      yb[2 * i] = luma(b), yb[2 * i + 1] = luma(b + 3);
       const int r = a[0] + a[3] + b[0] + b[3], g = a[1] + a[4] + b[1] + b[4], bl = a[2] + a[5] + b[2] + b[5];
       // The sums are 4x the mean: shift by 18 instead of 16.
-      const int u = kUr * r + kUg * g + kUb * bl + 4 * kHalf, v = kVr * r + kVg * g + kVb * bl + 4 * kHalf;
-      up[j * (w / 2) + i] = static_cast<std::uint8_t>(128 + (u >> 18));
-      vp[j * (w / 2) + i] = static_cast<std::uint8_t>(128 + (v >> 18));
+      u[i] = static_cast<std::uint8_t>(128 + ((kUr * r + kUg * g + kUb * bl + 4 * kHalf) >> 18));
+      v[i] = static_cast<std::uint8_t>(128 + ((kVr * r + kVg * g + kVb * bl + 4 * kHalf) >> 18));
     }
   }
 }
