@@ -45,8 +45,31 @@ FrameWorker::FrameWorker(std::filesystem::path output_dir, std::filesystem::path
   // llvmpipe's default of one thread per core. Set here, before this worker's thread (or any other of
   // debrisbox's) exists, as llvmpipe reads it when the first context is made.
   ::setenv("LP_NUM_THREADS", "0", 0);
-  caller_cpu_ = sched_getcpu();
-  thread_ = std::thread([this] { run(); });
+  if (options_.bind_threads) {
+    caller_tid_ = ::gettid();
+    const int cpu = sched_getcpu();
+    if (cpu >= 0 && sched_getaffinity(0, sizeof caller_cpus_, &caller_cpus_) == 0 &&
+        CPU_ISSET(cpu, &caller_cpus_) && CPU_COUNT(&caller_cpus_) > 1) {
+      worker_cpus_ = caller_cpus_;
+      CPU_CLR(cpu, &worker_cpus_);
+      cpu_set_t one;
+      CPU_ZERO(&one);
+      CPU_SET(cpu, &one);
+      bound_ = sched_setaffinity(0, sizeof one, &one) == 0;
+    }
+  }
+  try {
+    thread_ = std::thread([this] { run(); });
+  } catch (...) {
+    unbind_caller();
+    throw;
+  }
+}
+
+void FrameWorker::unbind_caller() noexcept {
+  if (!bound_) return;
+  sched_setaffinity(caller_tid_, sizeof caller_cpus_, &caller_cpus_);
+  bound_ = false;
 }
 
 FrameWorker::~FrameWorker() {
@@ -59,6 +82,7 @@ FrameWorker::~FrameWorker() {
   not_empty_.notify_all();
   not_full_.notify_all();
   if (thread_.joinable()) thread_.join();
+  unbind_caller();
 }
 
 std::filesystem::path FrameWorker::frame_path(int index) const {
@@ -98,6 +122,7 @@ void FrameWorker::finish() {
   }
   not_empty_.notify_all();
   if (thread_.joinable()) thread_.join();
+  unbind_caller();
   std::exception_ptr error;
   {
     std::lock_guard lock(mutex_);
@@ -108,18 +133,9 @@ void FrameWorker::finish() {
 
 void FrameWorker::run() {
   pthread_setname_np(pthread_self(), "frames");  // as top and perf show it
-  if (options_.spare_caller_cpu && caller_cpu_ >= 0) {
-    // Off the CPU that the caller (the simulation) ran on when it made this worker, if any other is allowed:
-    // measured on two cores, the simulation ran 25 % slower when the scheduler moved it around the
-    // renderer's threads, and 3 % slower with them kept off its CPU. Inherited by llvmpipe's threads
-    // and ffmpeg.
-    cpu_set_t set;
-    CPU_ZERO(&set);
-    if (sched_getaffinity(0, sizeof set, &set) == 0 && CPU_ISSET(caller_cpu_, &set) && CPU_COUNT(&set) > 1) {
-      CPU_CLR(caller_cpu_, &set);
-      sched_setaffinity(0, sizeof set, &set);
-    }
-  }
+  // The thread started on the creator's CPU (threads inherit their creator's); it and all it starts move
+  // to the others.
+  if (bound_) sched_setaffinity(0, sizeof worker_cpus_, &worker_cpus_);
   // Linux keeps a niceness per thread (setpriority with this thread's id changes only this thread); a
   // failure (e.g. a lower niceness without the right) leaves the priority as it was.
   if (options_.nice != 0) ::setpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()), options_.nice);
@@ -155,7 +171,9 @@ void FrameWorker::run() {
       const double t_render = seconds_since(t0);
 
       t0 = std::chrono::steady_clock::now();
-      write_png(frame_path(options_.first_index + written), view.width_px, view.height_px, rgb, options_.fast_png);
+      // Renamed into place at once, made durable all together at the end (see write_png).
+      write_png(frame_path(options_.first_index + written), view.width_px, view.height_px, rgb, options_.fast_png,
+                false);
       const double t_png = seconds_since(t0);
 
       t0 = std::chrono::steady_clock::now();
@@ -174,6 +192,12 @@ void FrameWorker::run() {
       video->close();
       std::lock_guard lock(mutex_);
       stats_.video_seconds += seconds_since(t0);
+    }
+    if (written > 0) {
+      const auto t0 = std::chrono::steady_clock::now();
+      sync_directory_filesystem(output_dir_ / "frames");
+      std::lock_guard lock(mutex_);
+      stats_.png_seconds += seconds_since(t0);
     }
   } catch (...) {
     std::lock_guard lock(mutex_);

@@ -3,6 +3,9 @@
 // which bounds the memory), each is rendered, written as frames/frame_%05d.png and fed to the video.
 #pragma once
 
+#include <sched.h>
+#include <sys/types.h>
+
 #include <condition_variable>
 #include <cstddef>
 #include <deque>
@@ -35,9 +38,11 @@ class FrameWorker {
     // Niceness of the worker thread, inherited by the threads it starts (llvmpipe's) and by ffmpeg: at 10 the
     // simulation keeps its core and rendering takes what is left; 0 keeps the caller's priority.
     int nice = 10;
-    // Keep the worker (and the threads and processes it starts) off the CPU its creator runs on, when the
-    // process may use another one: the simulation thread keeps a core to itself.
-    bool spare_caller_cpu = true;
+    // When the process may use two CPUs or more: bind the creating thread (the simulation) to the CPU it
+    // runs on, and the worker, with the threads and processes it starts, to the others, until finish() or
+    // destruction restores the creator's CPUs. Unbound, the scheduler moved the simulation onto the
+    // renderer's CPU whenever the worker woke it (README, "Rendering cost").
+    bool bind_threads = true;
     // Called on the worker thread with each snapshot once its frame is written (e.g. to archive it); an
     // exception from it fails the worker like a rendering error.
     std::function<void(const FrameSnapshot&)> after_frame;
@@ -93,7 +98,12 @@ class FrameWorker {
   bool finished_ = false;
   std::exception_ptr error_;
   Stats stats_;
-  int caller_cpu_ = -1;  // the CPU the constructor ran on
+  void unbind_caller() noexcept;
+
+  // bind_threads: the creator's thread id and CPUs before binding, and the CPUs left to the worker.
+  pid_t caller_tid_ = 0;
+  cpu_set_t caller_cpus_{}, worker_cpus_{};
+  bool bound_ = false;
   std::thread thread_;
 };
 

@@ -21,7 +21,7 @@ namespace {
 
 // Replaces `path` by `size` bytes via a uniquely named temporary file in the same directory. (Kept here
 // rather than reusing src/io, so that the renderer library has no dependency on the core library.)
-void write_atomically(const std::filesystem::path& path, const void* data, std::size_t size) {
+void write_atomically(const std::filesystem::path& path, const void* data, std::size_t size, bool sync) {
   static std::atomic<unsigned> counter{0};
   const auto dir = path.parent_path();
   std::error_code ec;
@@ -40,7 +40,7 @@ void write_atomically(const std::filesystem::path& path, const void* data, std::
     if (n <= 0) err = n < 0 ? errno : EIO;
     else p += n, left -= static_cast<std::size_t>(n);
   }
-  if (err == 0 && ::fsync(fd) != 0) err = errno;
+  if (err == 0 && sync && ::fsync(fd) != 0) err = errno;
   if (::close(fd) != 0 && err == 0) err = errno;
   if (err == 0 && ::rename(tmp.c_str(), path.c_str()) != 0) err = errno;
   if (err != 0) {
@@ -119,7 +119,7 @@ bool encode_small(const std::uint8_t* rgb, int width, int height, std::vector<st
 }  // namespace
 
 void write_png(const std::filesystem::path& path, int width, int height, const std::vector<std::uint8_t>& rgb,
-               bool fast) {
+               bool fast, bool sync) {
   if (width <= 0 || height <= 0) fail(path, "bad size " + std::to_string(width) + "x" + std::to_string(height));
   if (rgb.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3) {
     fail(path, "pixel buffer of " + std::to_string(rgb.size()) + " bytes for " + std::to_string(width) + "x" +
@@ -133,11 +133,20 @@ void write_png(const std::filesystem::path& path, int width, int height, const s
     fail(path, std::string("cannot encode (") + message + ")");
   }
   const std::size_t size = encoded.size();
-  write_atomically(path, encoded.data(), size);
+  write_atomically(path, encoded.data(), size, sync);
 }
 
 void write_png(const std::filesystem::path& path, const RgbImage& image, bool fast) {
   write_png(path, image.width, image.height, image.rgb, fast);
+}
+
+void sync_directory_filesystem(const std::filesystem::path& dir) {
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) fail(dir, std::string("cannot open the folder to flush it (") + std::strerror(errno) + ")");
+  const int rc = ::syncfs(fd);
+  const int err = errno;
+  ::close(fd);
+  if (rc != 0) fail(dir, std::string("cannot flush the frames to disk (") + std::strerror(err) + ")");
 }
 
 RgbImage read_png(const std::filesystem::path& path) {

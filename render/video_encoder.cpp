@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -127,6 +128,11 @@ VideoEncoder::VideoEncoder(std::filesystem::path output, int width, int height, 
                              (rc == ENOENT ? "; install it: apt-get install ffmpeg)" : ")"));
   }
   pipe_fd_ = fds[1];
+  // A pipe of a whole frame (up to the system's limit, 1 MiB by default) instead of Linux's 64 KiB: ffmpeg
+  // wakes once a frame instead of a dozen times. Best effort.
+  ::fcntl(pipe_fd_, F_SETPIPE_SZ, static_cast<int>(std::min<std::size_t>(
+                                      static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3 / 2,
+                                      std::size_t{1} << 20)));
 }
 
 VideoEncoder::~VideoEncoder() { abandon(); }

@@ -31,9 +31,11 @@ TABLE1_PW = {"kn": 9.0e6, "ks": 3.0e6, "mu": 0.1, "restitution": 0.05}
 WATCHDOG = {"max_overlap_ratio": 1.8}
 
 # Frames: a close-up that follows the front (Figs 4, 14, 19), drawn with world-vertical up (the slope frame
-# turned back by 30 degrees), coloured by radius class so that the boulders stand out.
-def frames(fps, view="front", width=150.0, **extra):
-    f = {"fps": fps, "width": 960, "height": 540, "view": view, "front_width": width, "rotation": -30.0}
+# turned back by 30 degrees), coloured by radius class so that the boulders stand out. 960x540 at 10 frames
+# per simulated second; the debris flow's 20 frames per second are 854x480, which keeps their cost within
+# 15 % of the run on two cores (README, "Rendering cost": 17 % at 960x540).
+def frames(fps, view="front", width=150.0, size=(960, 540), **extra):
+    f = {"fps": fps, "width": size[0], "height": size[1], "view": view, "front_width": width, "rotation": -30.0}
     f.update(extra)
     return f
 
@@ -120,7 +122,7 @@ def flow_scene(name, wet):
         "domain": {"min": [-50, -200], "max": [SLOPE_LENGTH + 50, 400]},
         "analysis": ANALYSIS_SLOPE,
         "watchdog": WATCHDOG,
-        "output": {"checkpoints": [6.5, 13.0], "frames": frames(20 if wet else 10)},
+        "output": {"checkpoints": [6.5, 13.0], "frames": frames(20, size=(854, 480)) if wet else frames(10)},
     }
     if wet:
         s["water"] = WATER

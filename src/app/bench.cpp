@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "app/bench_frames.h"
 #include "app/scene_plan.h"
 #include "io/atomic_file.h"
 #include "scene/load_scene.h"
@@ -140,6 +141,20 @@ Simulation collapse(const BenchSetup& b, bool water) {
 }  // namespace
 
 int bench_command(const BenchOptions& options) {
+  const auto wants = [&](const std::string& c) {
+    return std::find(options.cases.begin(), options.cases.end(), c) != options.cases.end();
+  };
+  for (const std::string& c : options.cases) {
+    if (c != "pile" && c != "collapse" && c != "frames") {
+      std::fprintf(stderr, "error: --case: expected collapse, pile or frames, found \"%s\"\n", c.c_str());
+      return 2;
+    }
+  }
+  if (wants("frames")) {
+    std::printf("debrisbox %s bench, ", kVersion);
+    bench_frames(options.min_seconds);
+    if (!wants("pile") && !wants("collapse")) return 0;
+  }
   std::printf("debrisbox %s bench: one core, Table 1 law, log-normal disks (median r 0.3 m)\n", kVersion);
   std::printf("(contacts/N: touching contacts per particle; the coordination number is twice that)\n");
   std::printf("%-16s %8s %14s %12s %14s %8s\n", "case", "N", "M p-steps/s", "contacts/N", "moves/p-step", "steps");
@@ -149,9 +164,6 @@ int bench_command(const BenchOptions& options) {
                 r.contacts_per_particle, r.proxy_moves_per_particle_step, static_cast<long long>(r.steps));
     std::fflush(stdout);
     results.push_back(r);
-  };
-  const auto wants = [&](const std::string& c) {
-    return std::find(options.cases.begin(), options.cases.end(), c) != options.cases.end();
   };
   for (int n : options.sizes) {
     const BenchSetup b = settle_box(n);

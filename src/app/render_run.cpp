@@ -101,7 +101,7 @@ int render_command(const RenderOptions& o) {
     // Nothing else runs: the worker may use every core, and a slower x264 preset makes a smaller video.
     FrameWorker::Options options;
     options.nice = 0;
-    options.spare_caller_cpu = false;
+    options.bind_threads = false;
     options.x264_preset = "veryfast";
     FrameWorker worker(out, out / (name + ".mp4"), f.fps, frame_view(f, dir), frame_style(f, classes), options);
     SnapshotArchiveReader reader(run / "snapshots.bin");

@@ -2,8 +2,6 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <chrono>
-#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -676,52 +674,6 @@ TEST_F(RenderFiles, FrameWorkerAbandonedLeavesNoVideo) {
   }  // destroyed without finish(), e.g. the simulation threw
   EXPECT_FALSE(fs::exists(dir_ / "run.mp4"));
   EXPECT_FALSE(fs::exists(dir_ / "run.tmp.mp4"));
-}
-
-// --- cost (printed, not asserted) ---
-
-TEST(RenderCost, FrameOf1000DisksAt1280x720) {
-  FrameSnapshot s;
-  s.time = 7.0;
-  std::mt19937 rng(1);
-  std::lognormal_distribution<double> radius(std::log(0.35), 0.35);
-  std::uniform_real_distribution<double> u(0, 1);
-  RadiusClasses classes;
-  classes.boulder_radius = 1.2;
-  for (int i = 0; i < 1000; ++i) {
-    const double r = i < 10 ? 1.2 : std::min(radius(rng), 1.0);
-    s.disks.push_back({u(rng) * 100, u(rng) * 40, r, 5 + 5 * u(rng), u(rng) - 0.5, classes.classify(r)});
-  }
-  for (int i = 0; i < 50; ++i) s.segments.push_back({2.0 * i, -1, 2.0 * (i + 1), -1, 0, -1e5});
-  const View v = whole_domain_view(s, 1280, 720);
-  for (int ss : {1, 2}) {
-    FrameRenderer r(1280, 720, ss);
-    for (bool vectors : {false, true}) {
-      RenderStyle style;
-      style.velocity_vectors = style.force_vectors = vectors;
-      r.render(s, v, style);  // warm up (shader compilation, glyph cache)
-      const int n = 5;
-      const auto t0 = std::chrono::steady_clock::now();
-      const std::clock_t c0 = std::clock();  // CPU time of the whole process: llvmpipe's threads included
-      std::vector<std::uint8_t> img;
-      for (int i = 0; i < n; ++i) img = r.render(s, v, style);
-      const double cpu_ms = 1000.0 * static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC / n;
-      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / n;
-      std::printf("[ render ] 1280x720, 1000 disks, %dx supersampling%s: %.1f ms/frame (%.1f ms CPU)\n", ss,
-                  vectors ? ", with vectors" : "", ms, cpu_ms);
-    }
-  }
-  FrameRenderer r(1280, 720);
-  const auto img = r.render(s, v, RenderStyle{});
-  const fs::path dir = fs::temp_directory_path() / ("debrisbox_render_cost_" + std::to_string(::getpid()));
-  for (bool fast : {true, false}) {
-    const auto t0 = std::chrono::steady_clock::now();
-    write_png(dir / "f.png", 1280, 720, img, fast);
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("[ render ] PNG 1280x720 (%s): %.1f ms, %.0f kB\n", fast ? "fast" : "default", ms,
-                static_cast<double>(fs::file_size(dir / "f.png")) / 1024);
-  }
-  fs::remove_all(dir);
 }
 
 }  // namespace
