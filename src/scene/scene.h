@@ -140,7 +140,7 @@ struct WatchdogSettings {
 struct FrameSettings {
   enum class View { domain, front, window };
   double fps = 20.0;            // frames per simulated second
-  int width = 1280, height = 720;  // pixels (even, for the video's yuv420p)
+  int width = 854, height = 480;   // pixels (even, for the video's yuv420p); cost: README, "Rendering cost"
   bool colour_by_speed = false; // else by radius class (boulders stand out)
   bool velocity_vectors = false;
   bool force_vectors = false;   // wall-element forces of recording walls
