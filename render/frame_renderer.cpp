@@ -284,7 +284,9 @@ void box_filter(const std::uint8_t* rgba, int W, int H, std::uint8_t* rgb) {
     for (int j = 0; j < H; ++j) {
       const std::uint8_t* src = rgba + static_cast<std::size_t>(H - 1 - j) * w * 4;
       std::uint8_t* dst = rgb + static_cast<std::size_t>(j) * w * 3;
-      for (std::size_t i = 0; i < w; ++i) dst[3 * i] = src[4 * i], dst[3 * i + 1] = src[4 * i + 1], dst[3 * i + 2] = src[4 * i + 2];
+      for (std::size_t i = 0; i < w; ++i) {
+        dst[3 * i] = src[4 * i], dst[3 * i + 1] = src[4 * i + 1], dst[3 * i + 2] = src[4 * i + 2];
+      }
     }
     return;
   }

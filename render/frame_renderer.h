@@ -39,7 +39,8 @@ struct RenderStyle {
 class FrameRenderer {
  public:
   // An OSMesa context drawing width x height frames (supersampled internally when `supersample` > 1;
-  // lowered if the size times `supersample` exceeds OSMesa's limit). Throws std::runtime_error if OSMesa or the font is unavailable.
+  // lowered if the size times `supersample` exceeds OSMesa's limit). Throws std::runtime_error if OSMesa or
+  // the font is unavailable.
   FrameRenderer(int width, int height, int supersample = 1);
   ~FrameRenderer();
   FrameRenderer(const FrameRenderer&) = delete;

@@ -47,7 +47,9 @@ void rgb_to_i420(const std::uint8_t* rgb, int width, int height, std::vector<std
   std::uint8_t* up = yp + w * h;
   std::uint8_t* vp = up + (w / 2) * (h / 2);
   const LumaTables& t = luma_tables();
-  auto luma = [&t](const std::uint8_t* p) { return static_cast<std::uint8_t>((t.r[p[0]] + t.g[p[1]] + t.b[p[2]]) >> 16); };
+  auto luma = [&t](const std::uint8_t* p) {
+    return static_cast<std::uint8_t>((t.r[p[0]] + t.g[p[1]] + t.b[p[2]]) >> 16);
+  };
   // One pass over each pair of rows: the luma of a 2x2 block's pixels and the block's chroma, so that the
   // frame is read once. Most blocks of a frame are one colour (background, disk interiors): those are
   // converted once.

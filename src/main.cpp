@@ -52,7 +52,8 @@ int main(int argc, char** argv) {
   bench->add_option("--seconds", bench_options.min_seconds, "minimum measured wall time per case (s)");
   bench->add_option("--steps", bench_options.steps, "measure exactly this many steps per case (for callgrind)");
   bench->add_option("--csv", bench_options.csv, "also write the results to this CSV file");
-  bench->add_option("--case", bench_options.cases, "cases to run: collapse, pile (default both), frames (the cost of a frame at four sizes)");
+  bench->add_option("--case", bench_options.cases,
+                    "cases to run: collapse, pile (default both), frames (the cost of a frame at four sizes)");
 
   CLI::App* compare = app.add_subcommand("compare", "two finished runs side by side (e.g. dry vs wet)");
   std::string run_a, run_b;
