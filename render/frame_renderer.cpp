@@ -63,7 +63,8 @@ std::string force_label(double f) {
 // grows with pixels and triangles: 3x3 supersampling of 60-triangle disks took 40 ms a frame):
 // - a disk, with its outline, is one quad; the fragment shader (kFragmentShader) computes each pixel's
 //   distance from the centre and covers it by how far inside the rim it is (a one-pixel ramp), and picks the
-//   outline or fill colour the same way;
+//   outline or fill colour the same way; a capsule (an arrow's shaft) is the same with the distance to a
+//   segment, a disk being a capsule of length zero;
 // - a straight-edged shape is its polygon inset by half a pixel at full alpha, in a band a pixel wide along
 //   its outline whose alpha falls to zero ("feathering"); the shader leaves it alone (an infinite radius).
 class Mesh {
@@ -71,6 +72,7 @@ class Mesh {
   struct Vertex {
     float x, y;
     float dx, dy, r_out, r_in;  // offset from the disk's centre and its radii, GL pixels (texture coordinate 0)
+    float length;               // of a capsule's segment, along dx from its start (texture coordinate 1)
     std::uint8_t r, g, b, a;    // fill colour and coverage
     std::uint8_t er, eg, eb, pad;  // outline colour (the secondary colour)
   };
@@ -87,12 +89,26 @@ class Mesh {
     const auto k = static_cast<std::uint32_t>(v_.size());
     for (const auto& [sx, sy] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
       v_.push_back({static_cast<float>(cx + sx * h), static_cast<float>(cy + sy * h), static_cast<float>(sx * h),
-                    static_cast<float>(sy * h), static_cast<float>(r_out), static_cast<float>(r_in), fill.r, fill.g,
-                    fill.b, a, edge.r, edge.g, edge.b, 0});
+                    static_cast<float>(sy * h), static_cast<float>(r_out), static_cast<float>(r_in), 0, fill.r,
+                    fill.g, fill.b, a, edge.r, edge.g, edge.b, 0});
     }
     tri(k, k + 1, k + 2), tri(k, k + 2, k + 3);
   }
   void disk(double cx, double cy, double r, Rgb c, std::uint8_t a = 255) { outlined_disk(cx, cy, r, r, c, c, a); }
+  // The points within r of the segment from a to b (a line of width 2r with round ends): one quad.
+  void capsule(double ax, double ay, double bx, double by, double r, Rgb c) {
+    const double len = std::hypot(bx - ax, by - ay);
+    const double ux = len > 0 ? (bx - ax) / len : 1.0, uy = len > 0 ? (by - ay) / len : 0.0;
+    const double h = r + 2 * feather_;
+    const auto k = static_cast<std::uint32_t>(v_.size());
+    // Corners in the segment's frame (along from a, across), then in GL pixels.
+    for (const auto& [along, across] : {std::pair{-h, -h}, {len + h, -h}, {len + h, h}, {-h, h}}) {
+      v_.push_back({static_cast<float>(ax + along * ux - across * uy), static_cast<float>(ay + along * uy + across * ux),
+                    static_cast<float>(along), static_cast<float>(across), static_cast<float>(r),
+                    static_cast<float>(r), static_cast<float>(len), c.r, c.g, c.b, 255, c.r, c.g, c.b, 0});
+    }
+    tri(k, k + 1, k + 2), tri(k, k + 2, k + 3);
+  }
 
   // A convex polygon (either orientation) with feathered edges.
   void polygon(const Point* p, int n, Rgb c, std::uint8_t a = 255) {
@@ -165,7 +181,7 @@ class Mesh {
     head = std::min(head, 0.35 * len);
     const double ux = (bx - ax) / len, uy = (by - ay) / len;
     const double hx = bx - ux * head, hy = by - uy * head;
-    polyline({{ax, ay}, {hx, hy}}, w, c, false);
+    capsule(ax, ay, hx, hy, 0.5 * w, c);
     const double half = std::max(0.45 * head, 0.9 * w);
     const Point t[3] = {{bx, by}, {hx - uy * half, hy + ux * half}, {hx + uy * half, hy - ux * half}};
     polygon(t, 3, c);
@@ -179,11 +195,16 @@ class Mesh {
     glEnableClientState(GL_SECONDARY_COLOR_ARRAY);
     glVertexPointer(2, GL_FLOAT, sizeof(Vertex), &v_[0].x);
     glTexCoordPointer(4, GL_FLOAT, sizeof(Vertex), &v_[0].dx);
+    glClientActiveTexture(GL_TEXTURE1);
+    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    glTexCoordPointer(1, GL_FLOAT, sizeof(Vertex), &v_[0].length);
     glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex), &v_[0].r);
     glSecondaryColorPointer(3, GL_UNSIGNED_BYTE, sizeof(Vertex), &v_[0].er);
     glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(i_.size()), GL_UNSIGNED_INT, i_.data());
     glDisableClientState(GL_SECONDARY_COLOR_ARRAY);
     glDisableClientState(GL_COLOR_ARRAY);
+    glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+    glClientActiveTexture(GL_TEXTURE0);
     glDisableClientState(GL_TEXTURE_COORD_ARRAY);
     glDisableClientState(GL_VERTEX_ARRAY);
   }
@@ -214,8 +235,8 @@ class Mesh {
     return a;
   }
   std::uint32_t add(double x, double y, Rgb c, std::uint8_t a) {
-    v_.push_back({static_cast<float>(x), static_cast<float>(y), 0, 0, kNoDisk, kNoDisk, c.r, c.g, c.b, a, c.r, c.g,
-                  c.b, 0});
+    v_.push_back({static_cast<float>(x), static_cast<float>(y), 0, 0, kNoDisk, kNoDisk, 0, c.r, c.g, c.b, a, c.r,
+                  c.g, c.b, 0});
     return static_cast<std::uint32_t>(v_.size() - 1);
   }
   void tri(std::uint32_t a, std::uint32_t b, std::uint32_t c) { i_.insert(i_.end(), {a, b, c}); }
@@ -232,13 +253,15 @@ void main() {
   gl_FrontColor = gl_Color;
   gl_FrontSecondaryColor = gl_SecondaryColor;
   gl_TexCoord[0] = gl_MultiTexCoord0;
+  gl_TexCoord[1] = gl_MultiTexCoord1;
 }
 )";
 constexpr const char* kFragmentShader = R"(#version 120
 uniform float ramp;  // GL pixels per final pixel: the width of the soft rim
 void main() {
   vec4 t = gl_TexCoord[0];  // xy: offset from the disk centre; z, w: outer and inner radius
-  float d = length(t.xy);
+  float len = gl_TexCoord[1].x;  // a capsule's segment along x from the origin (0 for a disk)
+  float d = length(vec2(t.x - clamp(t.x, 0.0, len), t.y));
   float cover = clamp((t.z - d) / ramp + 0.5, 0.0, 1.0);
   float fill = clamp((t.w - d) / ramp + 0.5, 0.0, 1.0);
   gl_FragColor = vec4(mix(gl_SecondaryColor.rgb, gl_Color.rgb, fill), gl_Color.a * cover);

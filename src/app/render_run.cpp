@@ -91,7 +91,8 @@ int render_command(const RenderOptions& o) {
   if (o.width) f.width = *o.width;
   if (o.height) f.height = *o.height;
   if (f.width % 2 || f.height % 2 || f.width < 16 || f.height < 16) {
-    std::cerr << "error: --width/--height: expected even sizes of at least 16 pixels\n";
+    std::cerr << "error: --width/--height: expected even sizes of at least 16 pixels, found " << f.width << "x"
+              << f.height << "\n";
     return kExitBadInput;
   }
   f.velocity_vectors = f.velocity_vectors || o.velocity_vectors;
