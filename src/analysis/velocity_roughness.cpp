@@ -5,7 +5,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "analysis/scattering.h"  // NeighbourGrid, median_mobile_radius
+#include "analysis/neighbour_grid.h"
+#include "analysis/scattering.h"  // median_mobile_radius
 
 namespace debrisbox {
 
