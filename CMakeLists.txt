@@ -29,12 +29,18 @@ endif()
 
 configure_file(src/version.h.in ${CMAKE_BINARY_DIR}/generated/version.h @ONLY)
 
+# Crash-safe file writing, on its own so that the renderer (which does not depend on the core) uses it too.
+add_library(debrisbox_files STATIC src/io/atomic_file.cpp)
+target_include_directories(debrisbox_files PUBLIC src)
+target_compile_options(debrisbox_files PRIVATE ${DEBRISBOX_WARNINGS})
+
 file(GLOB_RECURSE DEBRISBOX_CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
-list(REMOVE_ITEM DEBRISBOX_CORE_SOURCES ${CMAKE_SOURCE_DIR}/src/main.cpp)
+list(REMOVE_ITEM DEBRISBOX_CORE_SOURCES ${CMAKE_SOURCE_DIR}/src/main.cpp ${CMAKE_SOURCE_DIR}/src/io/atomic_file.cpp)
 add_library(debrisbox_core STATIC ${DEBRISBOX_CORE_SOURCES})
 target_include_directories(debrisbox_core PUBLIC src ${CMAKE_BINARY_DIR}/generated)
 target_compile_options(debrisbox_core PRIVATE ${DEBRISBOX_WARNINGS})
-target_link_libraries(debrisbox_core PUBLIC box2d::box2d Eigen3::Eigen CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(debrisbox_core PUBLIC debrisbox_files box2d::box2d Eigen3::Eigen CLI11::CLI11
+                      nlohmann_json::nlohmann_json)
 
 add_executable(debrisbox src/main.cpp)
 target_compile_options(debrisbox PRIVATE ${DEBRISBOX_WARNINGS})
@@ -84,6 +90,7 @@ add_library(debrisbox_render STATIC ${DEBRISBOX_RENDER_SOURCES})
 # `render` for "frame_worker.h"; the source root too, for "render/frame_worker.h" from src/.
 target_include_directories(debrisbox_render PUBLIC render src ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(debrisbox_render PRIVATE ${DEBRISBOX_WARNINGS})
-target_link_libraries(debrisbox_render PUBLIC PkgConfig::OSMESA PNG::PNG Freetype::Freetype Threads::Threads)
+target_link_libraries(debrisbox_render PUBLIC debrisbox_files PkgConfig::OSMESA PNG::PNG Freetype::Freetype
+                      Threads::Threads)
 target_link_libraries(debrisbox_core PUBLIC debrisbox_render)
 # --- end renderer (render/) ---

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 #include <utility>
 
@@ -22,6 +23,8 @@ extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so
 #endif
 
 namespace debrisbox {
+
+void draw_on_calling_thread() { ::setenv("LP_NUM_THREADS", "0", 0); }
 
 double round_down_nice(double x) {
   if (!(x > 0) || !std::isfinite(x)) return 1.0;
@@ -94,7 +97,6 @@ class Mesh {
     }
     tri(k, k + 1, k + 2), tri(k, k + 2, k + 3);
   }
-  void disk(double cx, double cy, double r, Rgb c, std::uint8_t a = 255) { outlined_disk(cx, cy, r, r, c, c, a); }
   // The points within r of the segment from a to b (a line of width 2r with round ends): one quad.
   void capsule(double ax, double ay, double bx, double by, double r, Rgb c) {
     const double len = std::hypot(bx - ax, by - ay);
@@ -111,7 +113,7 @@ class Mesh {
   }
 
   // A convex polygon (either orientation) with feathered edges.
-  void polygon(const Point* p, int n, Rgb c, std::uint8_t a = 255) {
+  void polygon(const Point* p, int n, Rgb c) {
     if (n < 3) return;
     double area2 = 0;
     for (int i = 0; i < n; ++i) area2 += p[i].x * p[(i + 1) % n].y - p[(i + 1) % n].x * p[i].y;
@@ -119,7 +121,7 @@ class Mesh {
     const auto base = static_cast<std::uint32_t>(v_.size());
     for (int i = 0; i < n; ++i) {
       const Point m = miter(outward(p[(i + n - 1) % n], p[i], out), outward(p[i], p[(i + 1) % n], out));
-      add(p[i].x - feather_ * m.x, p[i].y - feather_ * m.y, c, a);  // base + 2i: inner
+      add(p[i].x - feather_ * m.x, p[i].y - feather_ * m.y, c, 255);  // base + 2i: inner
       add(p[i].x + feather_ * m.x, p[i].y + feather_ * m.y, c, 0);  // base + 2i + 1: outer
     }
     const auto un = static_cast<std::uint32_t>(n);

@@ -61,6 +61,12 @@ class FrameRenderer {
   std::unique_ptr<Impl> impl_;
 };
 
+// Makes llvmpipe rasterise on the thread that calls render() instead of handing each frame to helper
+// threads (unless the user set LP_NUM_THREADS): on debris_flow.json's frames, 2.8 ms a frame against
+// 4.0-4.5 ms with llvmpipe's default of one thread per core. llvmpipe reads it when the first context is
+// made, and setenv is not safe beside other threads: call it first, before starting any thread.
+void draw_on_calling_thread();
+
 // The largest of 1, 2, 5 times a power of ten that is <= x (x > 0): the values of scale bars and arrows.
 double round_down_nice(double x);
 

@@ -6,12 +6,12 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <cstdlib>
 #include <cstdio>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 
+#include "io/atomic_file.h"
 #include "png_writer.h"
 #include "video_encoder.h"
 
@@ -40,11 +40,7 @@ FrameWorker::FrameWorker(std::filesystem::path output_dir, std::filesystem::path
   if (!choose_view_) throw std::invalid_argument("FrameWorker: no view chooser");
   if (!(fps_ > 0)) throw std::invalid_argument("FrameWorker: frame rate must be > 0");
   if (options_.queue_capacity == 0) options_.queue_capacity = 1;
-  // llvmpipe rasterises on the drawing thread instead of handing each frame to helper threads (unless the
-  // user set LP_NUM_THREADS): measured on debris_flow.json's frames, 2.8 ms a frame against 4.0-4.5 ms with
-  // llvmpipe's default of one thread per core. Set here, before this worker's thread (or any other of
-  // debrisbox's) exists, as llvmpipe reads it when the first context is made.
-  ::setenv("LP_NUM_THREADS", "0", 0);
+  draw_on_calling_thread();  // here, before this worker's thread (or any other of debrisbox's) exists
   if (options_.bind_threads) {
     caller_tid_ = ::gettid();
     const int cpu = sched_getcpu();
@@ -195,7 +191,7 @@ void FrameWorker::run() {
     }
     if (written > 0) {
       const auto t0 = std::chrono::steady_clock::now();
-      sync_directory_filesystem(output_dir_ / "frames");
+      flush_file_system(output_dir_ / "frames");
       std::lock_guard lock(mutex_);
       stats_.png_seconds += seconds_since(t0);
     }

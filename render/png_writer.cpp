@@ -1,52 +1,21 @@
 #include "png_writer.h"
 
-#include <fcntl.h>
 #include <png.h>
 #include <zlib.h>
-#include <unistd.h>
 
-#include <atomic>
-#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+
+#include "io/atomic_file.h"
 
 namespace debrisbox {
 namespace {
 
 [[noreturn]] void fail(const std::filesystem::path& path, const std::string& what) {
   throw std::runtime_error("PNG " + path.string() + ": " + what);
-}
-
-// Replaces `path` by `size` bytes via a uniquely named temporary file in the same directory. (Kept here
-// rather than reusing src/io, so that the renderer library has no dependency on the core library.)
-void write_atomically(const std::filesystem::path& path, const void* data, std::size_t size, bool sync) {
-  static std::atomic<unsigned> counter{0};
-  const auto dir = path.parent_path();
-  std::error_code ec;
-  if (!dir.empty()) std::filesystem::create_directories(dir, ec);
-  if (ec) fail(path, "cannot create the directory (" + ec.message() + ")");
-  const auto tmp = dir / ("." + path.filename().string() + ".tmp." + std::to_string(::getpid()) + "." +
-                          std::to_string(counter.fetch_add(1)));
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) fail(path, std::string("cannot create a file beside it (") + std::strerror(errno) + ")");
-  const auto* p = static_cast<const char*>(data);
-  std::size_t left = size;
-  int err = 0;
-  while (left > 0 && err == 0) {
-    const ssize_t n = ::write(fd, p, left);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) err = n < 0 ? errno : EIO;
-    else p += n, left -= static_cast<std::size_t>(n);
-  }
-  if (err == 0 && sync && ::fsync(fd) != 0) err = errno;
-  if (::close(fd) != 0 && err == 0) err = errno;
-  if (err == 0 && ::rename(tmp.c_str(), path.c_str()) != 0) err = errno;
-  if (err != 0) {
-    ::unlink(tmp.c_str());
-    fail(path, std::string("cannot write (") + std::strerror(err) + ")");
-  }
 }
 
 // libpng's full API, for its zlib settings: frames are mostly runs of one colour, and run-length matching
@@ -133,20 +102,17 @@ void write_png(const std::filesystem::path& path, int width, int height, const s
     fail(path, std::string("cannot encode (") + message + ")");
   }
   const std::size_t size = encoded.size();
-  write_atomically(path, encoded.data(), size, sync);
+  try {
+    AtomicFileWriter file(path);
+    file.write(std::string_view(reinterpret_cast<const char*>(encoded.data()), size));
+    file.commit(sync);
+  } catch (const std::runtime_error& e) {
+    fail(path, e.what());
+  }
 }
 
 void write_png(const std::filesystem::path& path, const RgbImage& image, bool fast) {
   write_png(path, image.width, image.height, image.rgb, fast);
-}
-
-void sync_directory_filesystem(const std::filesystem::path& dir) {
-  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd < 0) fail(dir, std::string("cannot open the folder to flush it (") + std::strerror(errno) + ")");
-  const int rc = ::syncfs(fd);
-  const int err = errno;
-  ::close(fd);
-  if (rc != 0) fail(dir, std::string("cannot flush the frames to disk (") + std::strerror(err) + ")");
 }
 
 RgbImage read_png(const std::filesystem::path& path) {

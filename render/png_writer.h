@@ -1,7 +1,7 @@
-// 8-bit RGB PNG files for the frames. Writes are atomic (temporary file in the same directory, rename),
-// like every other output of debrisbox: a killed run never leaves half a frame. Each file is also fsynced
-// before the rename unless the caller defers that (`sync` false) and flushes once at the end
-// (sync_directory_filesystem): 401 fsyncs cost debris_flow.json a second of wall time.
+// 8-bit RGB PNG files for the frames. Writes are atomic (io/atomic_file.h: temporary file in the same
+// directory, rename), like every other output of debrisbox: a killed run never leaves half a frame. Each
+// file is also fsynced before the rename unless the caller defers that (`sync` false) and flushes once at
+// the end (flush_file_system): 401 fsyncs cost debris_flow.json a second of wall time.
 #pragma once
 
 #include <cstdint>
@@ -21,10 +21,6 @@ struct RgbImage {
 void write_png(const std::filesystem::path& path, int width, int height, const std::vector<std::uint8_t>& rgb,
                bool fast = false, bool sync = true);
 void write_png(const std::filesystem::path& path, const RgbImage& image, bool fast = false);
-
-// Flushes everything written to the file system that holds `dir` (syncfs): the deferred fsyncs of
-// write_png(..., sync = false). Throws std::runtime_error naming the folder.
-void sync_directory_filesystem(const std::filesystem::path& dir);
 
 // Reads any PNG as 8-bit RGB (alpha dropped, over black). Throws std::runtime_error naming the path.
 RgbImage read_png(const std::filesystem::path& path);

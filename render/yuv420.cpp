@@ -63,9 +63,10 @@ void rgb_to_i420(const std::uint8_t* rgb, int width, int height, std::vector<std
     for (std::size_t i = 0; i < w / 2; ++i, a += 6, b += 6) {
       const std::uint32_t c = rgb_bits(a);
       if (rgb_bits(a + 3) == c && rgb_bits(b) == c && rgb_bits(b + 3) == c) {
-        ya[2 * i] = ya[2 * i + 1] = yb[2 * i] = yb[2 * i + 1] = luma(a);
-        u[i] = static_cast<std::uint8_t>(128 + ((kUr * a[0] + kUg * a[1] + kUb * a[2] + kHalf) >> 16));
-        v[i] = static_cast<std::uint8_t>(128 + ((kVr * a[0] + kVg * a[1] + kVb * a[2] + kHalf) >> 16));
+        const Yuv one = bt709_limited(a[0], a[1], a[2]);
+        ya[2 * i] = ya[2 * i + 1] = yb[2 * i] = yb[2 * i + 1] = static_cast<std::uint8_t>(one.y);
+        u[i] = static_cast<std::uint8_t>(one.cb);
+        v[i] = static_cast<std::uint8_t>(one.cr);
         continue;
       }
       ya[2 * i] = luma(a), ya[2 * i + 1] = luma(a + 3);

@@ -78,7 +78,7 @@ double per_call(double min_seconds, const std::function<void()>& f) {
 }  // namespace
 
 void bench_frames(double min_seconds) {
-  ::setenv("LP_NUM_THREADS", "0", 0);  // as the frame worker draws: on its own thread (frame_worker.cpp)
+  draw_on_calling_thread();  // as the frame worker draws
   const FrameSnapshot snap = front_snapshot();
   const fs::path dir = fs::temp_directory_path() / ("debrisbox_bench_frames_" + std::to_string(::getpid()));
   std::printf("frames: CPU ms per frame of each stage, 1005 disks in a 150 m front close-up\n");

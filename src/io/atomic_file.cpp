@@ -107,16 +107,22 @@ void AtomicFileWriter::write(std::string_view bytes) {
   write_all(fd_, bytes, temp_);
 }
 
-void AtomicFileWriter::commit() {
+void AtomicFileWriter::commit(bool durable) {
   if (fd_ < 0) fail(path_, "commit (already committed)", EBADF);
   FileDescriptor fd(fd_);
   fd_ = -1;
   TempFileGuard guard(temp_);
-  if (::fsync(fd.get()) != 0) fail(temp_, "fsync", errno);
+  if (durable && ::fsync(fd.get()) != 0) fail(temp_, "fsync", errno);
   if (::close(fd.release()) != 0) fail(temp_, "close", errno);
   if (::rename(temp_.c_str(), path_.c_str()) != 0) fail(path_, "replace", errno);
   guard.disarm();
-  sync_directory(path_.parent_path());
+  if (durable) sync_directory(path_.parent_path());
+}
+
+void flush_file_system(const fs::path& dir) {
+  FileDescriptor fd(::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
+  if (fd.get() < 0) fail(dir, "open", errno);
+  if (::syncfs(fd.get()) != 0) fail(dir, "flush", errno);
 }
 
 void write_file_atomically(const fs::path& path, std::string_view contents) {

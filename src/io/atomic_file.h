@@ -16,7 +16,9 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
 
 // A file written piece by piece with the same guarantee: the pieces go to the temporary file, and only
 // commit() (fsync, rename) makes them appear at `path`; destroyed without commit(), it leaves no file and
-// the old one untouched. Errors throw std::runtime_error naming the file and the system error.
+// the old one untouched. commit(false) renames without the fsyncs, for many small files made durable
+// together afterwards by flush_file_system (a run's frames). Errors throw std::runtime_error naming the
+// file and the system error.
 class AtomicFileWriter {
  public:
   explicit AtomicFileWriter(std::filesystem::path path);
@@ -25,13 +27,17 @@ class AtomicFileWriter {
   AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
 
   void write(std::string_view bytes);
-  void commit();
+  void commit(bool durable = true);
   const std::filesystem::path& path() const { return path_; }
 
  private:
   std::filesystem::path path_, temp_;
   int fd_ = -1;
 };
+
+// Flushes everything written to the file system that holds `dir` (syncfs): the deferred fsyncs of
+// AtomicFileWriter::commit(false). Throws std::runtime_error naming the folder.
+void flush_file_system(const std::filesystem::path& dir);
 
 // The whole file as bytes. Throws std::runtime_error naming the path when it cannot be read.
 std::string read_file(const std::filesystem::path& path);
