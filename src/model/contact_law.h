@@ -26,7 +26,6 @@ struct SpringDashpotCoulomb {
 struct ContactForce {
   double fn = 0.0;      // repulsive normal force, N (>= 0)
   double fs = 0.0;      // tangential force on j along t, N
-  bool sliding = false; // Coulomb limit reached this step
 };
 
 // Damping ratio for a restitution coefficient e of the linear spring-dashpot:
@@ -61,7 +60,6 @@ inline ContactForce spring_dashpot_coulomb(const SpringDashpotCoulomb& p, double
   const double trial = -(p.ks * shear + p.eta_s * vs);
   const double limit = p.mu * f.fn;
   if (std::abs(trial) > limit) {
-    f.sliding = true;
     f.fs = std::copysign(limit, trial);
     shear = p.ks > 0.0 ? -f.fs / p.ks : 0.0;
   } else {

@@ -38,7 +38,6 @@ ModelTerms ModelTerms::from_scene(const Scene& scene) {
   t.water = scene.water;
   t.damping = scene.damping;
   t.gravity = scene.gravity;
-  t.density = scene.density;
   t.dt = scene.time.dt;
   return t;
 }

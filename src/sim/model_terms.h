@@ -24,7 +24,6 @@ struct ModelTerms {
   std::optional<Water> water;
   std::optional<GlobalDamping> damping;
   Vec2d gravity;
-  double density = 0.0;
   double dt = 0.0;
 
   static ModelTerms from_scene(const Scene& scene);

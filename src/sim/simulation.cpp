@@ -24,11 +24,10 @@ Simulation::Simulation(ModelTerms terms, std::vector<WallSegment> segments,
   seg_moment_.assign(segments_.size(), 0.0);
   seg_base_x_.resize(segments_.size());
   seg_base_y_.resize(segments_.size());
-  for (std::size_t k = 0; k < segments_.size(); ++k) {
-    std::size_t first = k;
-    while (first > 0 && segments_[first - 1].wall == segments_[k].wall) --first;
-    seg_base_x_[k] = segments_[first].ax;
-    seg_base_y_[k] = segments_[first].ay;
+  for (std::size_t k = 0; k < segments_.size(); ++k) {  // each wall's first point, in one pass
+    const bool same_wall = k > 0 && segments_[k - 1].wall == segments_[k].wall;
+    seg_base_x_[k] = same_wall ? seg_base_x_[k - 1] : segments_[k].ax;
+    seg_base_y_[k] = same_wall ? seg_base_y_[k - 1] : segments_[k].ay;
   }
   fx_.assign(state_.size(), 0.0);
   fy_.assign(state_.size(), 0.0);
@@ -320,16 +319,16 @@ EnergyMeasure Simulation::measure_energy() const {
 void Simulation::restore_history(const std::vector<PairHistory>& pairs, const std::vector<WallHistory>& walls) {
   auto& slots = detector_.pairs();
   for (const PairHistory& h : pairs) {
-    auto it = std::lower_bound(slots.begin(), slots.end(), h, [](const PairSlot& s, const PairHistory& k) {
-      return s.i != k.i ? s.i < k.i : s.j < k.j;
-    });
+    PairSlot key;
+    key.i = h.i, key.j = h.j;
+    auto it = std::lower_bound(slots.begin(), slots.end(), key, pair_less);
     if (it != slots.end() && it->i == h.i && it->j == h.j) it->shear = h.shear;
   }
   auto& wslots = detector_.wall_pairs();
   for (const WallHistory& h : walls) {
-    auto it = std::lower_bound(wslots.begin(), wslots.end(), h, [](const WallSlot& s, const WallHistory& k) {
-      return s.i != k.i ? s.i < k.i : s.seg < k.seg;
-    });
+    WallSlot key;
+    key.i = h.i, key.seg = h.seg;
+    auto it = std::lower_bound(wslots.begin(), wslots.end(), key, wall_less);
     if (it != wslots.end() && it->i == h.i && it->seg == h.seg) it->shear = h.shear;
   }
 }

@@ -33,8 +33,6 @@ float ceil_float(double v) {
   return f;
 }
 
-bool pair_less(const PairSlot& a, const PairSlot& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; }
-bool wall_less(const WallSlot& a, const WallSlot& b) { return a.i != b.i ? a.i < b.i : a.seg < b.seg; }
 
 }  // namespace
 
@@ -50,13 +48,12 @@ struct ContactDetector::BroadPhase {
 ContactDetector::ContactDetector(const std::vector<WallSegment>& segments, double reach,
                                  PairInit pair_init, WallInit wall_init)
     : bp_(std::make_unique<BroadPhase>()),
-      segments_(segments),
       reach_(reach),
       pair_init_(std::move(pair_init)),
       wall_init_(std::move(wall_init)) {
   bp_->owner = this;
-  for (std::size_t k = 0; k < segments_.size(); ++k) {
-    const WallSegment& s = segments_[k];
+  for (std::size_t k = 0; k < segments.size(); ++k) {
+    const WallSegment& s = segments[k];
     b2AABB box;
     box.lowerBound.Set(floor_float(std::min(s.ax, s.bx())), floor_float(std::min(s.ay, s.by())));
     box.upperBound.Set(ceil_float(std::max(s.ax, s.bx())), ceil_float(std::max(s.ay, s.by())));

@@ -49,6 +49,11 @@ struct WallSlot {
   double drag = 0.0;
 };
 
+// The canonical order of the slot lists (by particle, then partner): what makes force accumulation, and so
+// resumed runs, reproducible. Anything searching the lists uses these.
+inline bool pair_less(const PairSlot& a, const PairSlot& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; }
+inline bool wall_less(const WallSlot& a, const WallSlot& b) { return a.i != b.i ? a.i < b.i : a.seg < b.seg; }
+
 class ContactDetector {
  public:
   // Called once for every new slot before it joins the list, to set its per-contact coefficients.
@@ -86,7 +91,6 @@ class ContactDetector {
   void tight_box(const ParticleState& s, std::size_t i, float box[4]) const;
 
   std::unique_ptr<BroadPhase> bp_;
-  std::vector<WallSegment> segments_;
   double reach_;
   PairInit pair_init_;
   WallInit wall_init_;
