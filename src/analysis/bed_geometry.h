@@ -36,7 +36,6 @@ class Bed {
   // The nearest point of the polyline to p (on a tie, any one of the tied points).
   Vec2d closest_point(Vec2d p) const;
 
-  const std::vector<Vec2d>& points() const { return points_; }
   std::size_t segment_count() const { return points_.size() > 1 ? points_.size() - 1 : 1; }
 
  private:

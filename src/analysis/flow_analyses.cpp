@@ -57,6 +57,21 @@ bool FlowAnalyses::due(const std::vector<double>& times, std::size_t next, doubl
   return next < times.size() && t >= times[next] - 0.5 * dt_;
 }
 
+namespace {
+
+// The deposit as the summary reports it: at `time`, settled (head slower than deposit_velocity) or not.
+nlohmann::json deposit_json(const Deposit& dep, double time, bool settled) {
+  return {{"time", time},
+          {"length_m", dep.length},
+          {"max_thickness_m", dep.max_thickness},
+          {"count", dep.count},
+          {"settled", settled},
+          {"paper_length_m", kPaperDepositLength},
+          {"paper_max_thickness_m", kPaperDepositThickness}};
+}
+
+}  // namespace
+
 void FlowAnalyses::row(const Simulation& sim) {
   const ParticleState& s = sim.state();
   const double t = sim.time();
@@ -73,8 +88,9 @@ void FlowAnalyses::row(const Simulation& sim) {
   std::snprintf(line, sizeof line, "%.6f,%.9g,%.9g", t, mobile ? speed / mobile : 0.0, mean_u);
   mean_csv_ += line;
   double deposit_velocity = mean_u;
+  std::vector<int> head;  // the head sample, when there is a plain (also the profiles' section)
   if (settings_.plain_start) {
-    const std::vector<int> head = head_sample(s, d, *settings_.plain_start);
+    head = head_sample(s, d, *settings_.plain_start);
     const double head_u = head.empty() ? 0.0 : mean_flow_velocity(s, d, head);
     std::snprintf(line, sizeof line, ",%zu,%.9g", head.size(), head_u);
     mean_csv_ += line;
@@ -99,7 +115,7 @@ void FlowAnalyses::row(const Simulation& sim) {
   }
 
   while (due(settings_.profile_times, next_profile_, t)) {
-    record_profile(sim);
+    record_profile(sim, settings_.plain_start ? &head : nullptr);
     ++next_profile_;
   }
   while (due(settings_.field_times, next_field_, t)) {
@@ -107,26 +123,18 @@ void FlowAnalyses::row(const Simulation& sim) {
     ++next_field_;
   }
   if (!deposit_ && t > sim.time_origin() + 0.5 && std::abs(deposit_velocity) < settings_.deposit_velocity) {
-    const Deposit dep = measure_deposit(s, bed_, d);
-    deposit_ = nlohmann::json{{"time", t},
-                              {"length_m", dep.length},
-                              {"max_thickness_m", dep.max_thickness},
-                              {"count", dep.count},
-                              {"settled", true},
-                              {"paper_length_m", kPaperDepositLength},
-                              {"paper_max_thickness_m", kPaperDepositThickness}};
+    deposit_ = deposit_json(measure_deposit(s, bed_, d), t, true);
   }
 }
 
-void FlowAnalyses::record_profile(const Simulation& sim) {
+void FlowAnalyses::record_profile(const Simulation& sim, const std::vector<int>* head) {
   const ParticleState& s = sim.state();
   const Vec2d d = settings_.flow_direction;
   double center = 0.0;
   if (settings_.profile_section) {
     center = *settings_.profile_section;
-  } else if (settings_.plain_start) {
-    const std::vector<int> head = head_sample(s, d, *settings_.plain_start);
-    center = head.empty() ? flow_centroid_s(s, d, nullptr) : flow_centroid_s(s, d, &head);
+  } else if (head) {
+    center = head->empty() ? flow_centroid_s(s, d, nullptr) : flow_centroid_s(s, d, head);
   } else {
     center = flow_centroid_s(s, d, nullptr);
   }
@@ -240,14 +248,7 @@ void FlowAnalyses::write(const Simulation& sim, const std::string& dir, const st
   if (deposit_) {
     a["deposit"] = *deposit_;
   } else if (settings_.plain_start) {
-    const Deposit dep = measure_deposit(now, bed_, d);
-    a["deposit"] = {{"time", sim.time()},
-                    {"length_m", dep.length},
-                    {"max_thickness_m", dep.max_thickness},
-                    {"count", dep.count},
-                    {"settled", false},
-                    {"paper_length_m", kPaperDepositLength},
-                    {"paper_max_thickness_m", kPaperDepositThickness}};
+    a["deposit"] = deposit_json(measure_deposit(now, bed_, d), sim.time(), false);
   }
   if (!wall_estimates_.empty()) a["wall_design_estimates"] = wall_estimates_;
   summary["analysis"] = a;

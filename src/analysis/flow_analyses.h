@@ -31,7 +31,8 @@ class FlowAnalyses {
 
  private:
   bool due(const std::vector<double>& times, std::size_t next, double t) const;
-  void record_profile(const Simulation& sim);
+  // `head`: the row's head sample (null without a plain), the profile's section unless one is set.
+  void record_profile(const Simulation& sim, const std::vector<int>* head);
   void record_field(const Simulation& sim);
 
   AnalysisSettings settings_;

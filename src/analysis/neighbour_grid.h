@@ -28,8 +28,6 @@ class NeighbourGrid {
   template <class F>
   bool visit(Vec2d p, double range, F&& f) const;
 
-  double cell() const { return cell_; }
-
  private:
   static constexpr std::int64_t kLimit = std::int64_t{1} << 30;  // |cell index| clamp
   std::int64_t index(double v) const;

@@ -43,7 +43,6 @@ class WallProbe {
   const std::string& name() const { return name_; }
   Vec2d normal() const { return normal_; }
   Vec2d base() const { return base_; }
-  double height() const { return height_; }
 
  private:
   std::string name_;
