@@ -75,7 +75,7 @@ FrameWorker::ViewChooser frame_view(const FrameSettings& f, Vec2d dir) {
 
 FrameOutput::FrameOutput(const Scene& scene, const fs::path& out_dir, Vec2d dir, double boulder_radius,
                          const std::string& provenance)
-    : dir_(out_dir), archive_(std::make_unique<SnapshotArchiveWriter>(out_dir / "snapshots.bin", provenance)) {
+    : archive_(std::make_unique<SnapshotArchiveWriter>(out_dir / "snapshots.bin", provenance)) {
   // The generator's boulders, and only they, form the last class (log-normal radii are clipped below them).
   classes_.boulder_radius = boulder_radius;
   const FrameSettings& f = *scene.output.frames;

@@ -36,7 +36,7 @@ class FrameOutput {
   std::filesystem::path video() const { return video_; }
 
  private:
-  std::filesystem::path dir_, video_;
+  std::filesystem::path video_;
   std::int64_t every_ = 1;
   std::unique_ptr<SnapshotArchiveWriter> archive_;  // written by the worker thread until finish()
   RadiusClasses classes_;

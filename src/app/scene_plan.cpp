@@ -36,14 +36,6 @@ ParticleState initial_state(const Scene& scene) {
   return s;
 }
 
-double smallest_mass(const ParticleState& s) {
-  double m = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s.mobile(i)) m = std::min(m, s.mass[i]);
-  }
-  return m;
-}
-
 namespace {
 
 std::string num(double v) {

@@ -30,7 +30,4 @@ ScenePlan plan_scene(const std::string& file, const std::vector<Override>& overr
 // The particles a scene defines itself (list, then generator), masses set.
 ParticleState initial_state(const Scene& scene);
 
-// Smallest mobile mass of a state (kg); +inf when there is none.
-double smallest_mass(const ParticleState& s);
-
 }  // namespace debrisbox

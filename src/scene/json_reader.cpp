@@ -33,10 +33,6 @@ std::string with_unit(std::string text, std::string_view unit) {
   return text;
 }
 
-std::string json_quote(std::string_view s) {
-  return json(std::string(s)).dump(-1, ' ', false, json::error_handler_t::replace);
-}
-
 std::string lower(std::string_view s) {
   std::string r(s);
   for (char& c : r) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -44,6 +40,10 @@ std::string lower(std::string_view s) {
 }
 
 }  // namespace
+
+std::string json_quote(std::string_view s) {
+  return json(std::string(s)).dump(-1, ' ', false, json::error_handler_t::replace);
+}
 
 std::string format_number(double v) {
   if (std::isnan(v)) return "NaN";
@@ -81,20 +81,6 @@ NumberRule NumberRule::interval(double lo, bool lo_open, double hi, bool hi_open
   r.hi = hi;
   r.hi_name = std::move(hi_name);
   return r;
-}
-
-NumberRule& NumberRule::below(double h, std::string name) {
-  upper = Bound::open;
-  hi = h;
-  hi_name = std::move(name);
-  return *this;
-}
-
-NumberRule& NumberRule::at_most(double h, std::string name) {
-  upper = Bound::closed;
-  hi = h;
-  hi_name = std::move(name);
-  return *this;
 }
 
 bool NumberRule::accepts(double v) const {

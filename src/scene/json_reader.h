@@ -41,8 +41,6 @@ struct NumberRule {
   // lower and upper bound together, e.g. interval(0, true, 1, false) = (0, 1]
   static NumberRule interval(double lo, bool lo_open, double hi, bool hi_open,
                              std::string lo_name = {}, std::string hi_name = {});
-  NumberRule& below(double hi, std::string name = {});     // adds "< hi"
-  NumberRule& at_most(double hi, std::string name = {});   // adds "<= hi"
 
   bool accepts(double v) const;
   // "a number > 0 (N/m)", "a number in (0, 1]", "a number >= time.dt (0.00025) (s)"
@@ -53,7 +51,6 @@ struct NumberRule {
 struct IntRule {
   std::int64_t lo = std::numeric_limits<std::int64_t>::min();
   std::int64_t hi = std::numeric_limits<std::int64_t>::max();
-  static IntRule at_least(std::int64_t lo) { return IntRule{lo, std::numeric_limits<std::int64_t>::max()}; }
   // Range of a C++ `int` field that must be >= lo.
   static IntRule int_at_least(std::int64_t lo) { return IntRule{lo, std::numeric_limits<int>::max()}; }
   bool accepts(std::int64_t v) const { return v >= lo && v <= hi; }
@@ -162,5 +159,7 @@ class JsonReader {
 
 // Shortest readable form of a number for messages ("0.00025", "5", "1e+06").
 std::string format_number(double v);
+// A string as a JSON literal, quotes and escapes included: how messages show what was found.
+std::string json_quote(std::string_view s);
 
 }  // namespace debrisbox

@@ -31,10 +31,6 @@ constexpr double kDefaultOutputInterval = 0.05;  // s
 constexpr const char* kNs = "N\u00b7s/m";    // N·s/m
 constexpr const char* kNms = "N\u00b7m\u00b7s";  // N·m·s
 
-std::string json_quote(const std::string& s) {
-  return json(s).dump(-1, ' ', false, json::error_handler_t::replace);
-}
-
 std::string show_vec(Vec2d v) { return "[" + format_number(v.x) + ", " + format_number(v.y) + "]"; }
 
 // "[json.exception.parse_error.101] parse error at ..." -> "parse error at ..."
