@@ -9,6 +9,7 @@
 #include "app/snapshot_archive.h"
 #include "app/run_scene.h"
 #include "io/atomic_file.h"
+#include "scene/load_scene.h"
 
 namespace debrisbox {
 
@@ -32,26 +33,9 @@ int render_command(const RenderOptions& o) {
     } else if (settings.contains("output") && settings["output"].contains("front_direction")) {
       dir = {settings["output"]["front_direction"][0], settings["output"]["front_direction"][1]};
     }
+    // The run's own frame settings (its effective scene, validated as a scene's), if it had frames.
     const auto& out = settings.value("output", nlohmann::json::object());
-    if (out.contains("frames")) {
-      const auto& j = out["frames"];
-      f.fps = j.value("fps", f.fps);
-      f.width = j.value("width", f.width);
-      f.height = j.value("height", f.height);
-      f.colour_by_speed = j.value("colour", std::string("radius")) == "speed";
-      f.velocity_vectors = j.value("velocity_vectors", false);
-      f.force_vectors = j.value("force_vectors", false);
-      const std::string view = j.value("view", std::string("domain"));
-      f.view = view == "front" ? FrameSettings::View::front
-               : view == "window" ? FrameSettings::View::window
-                                  : FrameSettings::View::domain;
-      f.front_width = j.value("front_width", f.front_width);
-      f.rotation = j.value("rotation", 0.0);
-      if (j.contains("window")) {
-        f.window_min = {j["window"]["min"][0], j["window"]["min"][1]};
-        f.window_max = {j["window"]["max"][0], j["window"]["max"][1]};
-      }
-    }
+    if (out.contains("frames")) f = frame_settings_from_json(out, (run / "summary.json").string());
     // A first pass reads the whole file, so that a damaged one is bad input before anything is drawn.
     SnapshotArchiveReader reader(run / "snapshots.bin");
     int top = 0;

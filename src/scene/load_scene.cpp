@@ -496,6 +496,42 @@ Water read_water(const JsonReader& w) {
   return water;
 }
 
+// The keys of `output`.
+const JsonReader::Keys kOutputKeys = {"series", "checkpoints", "front_direction", "frames"};
+
+// `output.frames` of an `output` object (which must have it).
+FrameSettings read_frame_settings(const JsonReader& o) {
+  const JsonReader f = o.object("frames", {"fps", "width", "height", "colour", "velocity_vectors", "force_vectors",
+                                           "view", "front_width", "window", "rotation", "video"});
+  FrameSettings fr;
+  fr.fps = f.number_or("fps", fr.fps, NumberRule::positive(), "frames per simulated second");
+  fr.width = static_cast<int>(f.integer_or("width", fr.width, IntRule::int_at_least(16)));
+  fr.height = static_cast<int>(f.integer_or("height", fr.height, IntRule::int_at_least(16)));
+  if (fr.width % 2 || fr.height % 2) f.child(fr.width % 2 ? "width" : "height").fail("an even number of pixels (the video is yuv420p)");
+  const std::string colour = f.string_or("colour", "radius");
+  if (colour != "radius" && colour != "speed") f.child("colour").fail("\"radius\" or \"speed\"");
+  fr.colour_by_speed = colour == "speed";
+  fr.velocity_vectors = f.boolean_or("velocity_vectors", false);
+  fr.force_vectors = f.boolean_or("force_vectors", false);
+  const std::string view = f.string_or("view", "domain");
+  if (view == "domain") fr.view = FrameSettings::View::domain;
+  else if (view == "front") fr.view = FrameSettings::View::front;
+  else if (view == "window") fr.view = FrameSettings::View::window;
+  else f.child("view").fail("\"domain\", \"front\" or \"window\"");
+  fr.front_width = f.number_or("front_width", fr.front_width, NumberRule::positive(), "m");
+  if (fr.view == FrameSettings::View::window) {
+    const JsonReader w = f.object("window", {"min", "max"}, "an object {\"min\": [x, y], \"max\": [x, y]}");
+    fr.window_min = w.vec2("min", "m");
+    fr.window_max = w.vec2("max", "m");
+    if (!(fr.window_max.x > fr.window_min.x && fr.window_max.y > fr.window_min.y)) {
+      w.child("max").fail("a point greater than window.min in both components (m)");
+    }
+  }
+  fr.rotation = f.number_or("rotation", 0.0, NumberRule::any(), "degrees");
+  fr.video = f.boolean_or("video", true);
+  return fr;
+}
+
 Scene build_scene(const json& root, const std::string& file) {
   Scene s;
   s.file = file;
@@ -681,38 +717,8 @@ Scene build_scene(const json& root, const std::string& file) {
 
   std::vector<std::string> checkpoint_paths;
   {
-    const JsonReader o = r.object_or_empty("output", {"series", "checkpoints", "front_direction", "frames"});
-    if (o.has("frames")) {
-      const JsonReader f = o.object("frames", {"fps", "width", "height", "colour", "velocity_vectors", "force_vectors",
-                                               "view", "front_width", "window", "rotation", "video"});
-      FrameSettings fr;
-      fr.fps = f.number_or("fps", fr.fps, NumberRule::positive(), "frames per simulated second");
-      fr.width = static_cast<int>(f.integer_or("width", fr.width, IntRule::int_at_least(16)));
-      fr.height = static_cast<int>(f.integer_or("height", fr.height, IntRule::int_at_least(16)));
-      if (fr.width % 2 || fr.height % 2) f.child(fr.width % 2 ? "width" : "height").fail("an even number of pixels (the video is yuv420p)");
-      const std::string colour = f.string_or("colour", "radius");
-      if (colour != "radius" && colour != "speed") f.child("colour").fail("\"radius\" or \"speed\"");
-      fr.colour_by_speed = colour == "speed";
-      fr.velocity_vectors = f.boolean_or("velocity_vectors", false);
-      fr.force_vectors = f.boolean_or("force_vectors", false);
-      const std::string view = f.string_or("view", "domain");
-      if (view == "domain") fr.view = FrameSettings::View::domain;
-      else if (view == "front") fr.view = FrameSettings::View::front;
-      else if (view == "window") fr.view = FrameSettings::View::window;
-      else f.child("view").fail("\"domain\", \"front\" or \"window\"");
-      fr.front_width = f.number_or("front_width", fr.front_width, NumberRule::positive(), "m");
-      if (fr.view == FrameSettings::View::window) {
-        const JsonReader w = f.object("window", {"min", "max"}, "an object {\"min\": [x, y], \"max\": [x, y]}");
-        fr.window_min = w.vec2("min", "m");
-        fr.window_max = w.vec2("max", "m");
-        if (!(fr.window_max.x > fr.window_min.x && fr.window_max.y > fr.window_min.y)) {
-          w.child("max").fail("a point greater than window.min in both components (m)");
-        }
-      }
-      fr.rotation = f.number_or("rotation", 0.0, NumberRule::any(), "degrees");
-      fr.video = f.boolean_or("video", true);
-      s.output.frames = fr;
-    }
+    const JsonReader o = r.object_or_empty("output", kOutputKeys);
+    if (o.has("frames")) s.output.frames = read_frame_settings(o);
     s.output.series = o.boolean_or("series", defaults.output.series);
     double prev = 0.0;
     bool first = true;
@@ -807,6 +813,12 @@ Scene load_scene(const std::string& file, const std::vector<Override>& overrides
   text << in.rdbuf();
   if (in.bad()) throw SceneError(file, "", "a readable JSON scene file", "a read error");
   return load_scene_text(text.str(), file, overrides);
+}
+
+FrameSettings frame_settings_from_json(const nlohmann::json& output, const std::string& file) {
+  JsonReader o(output, file, "/output");
+  o.expect_object(kOutputKeys);
+  return read_frame_settings(o);
 }
 
 }  // namespace debrisbox

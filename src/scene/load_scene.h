@@ -1,6 +1,7 @@
 // JSON scene file -> validated Scene.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -25,5 +26,9 @@ Scene load_scene(const std::string& file, const std::vector<Override>& overrides
 // Same, from JSON text (the `file` name is used in messages and to resolve start.from).
 Scene load_scene_text(const std::string& json_text, const std::string& file,
                       const std::vector<Override>& overrides = {});
+
+// The frame settings of an `output` object holding `frames` (e.g. a run's summary.json settings),
+// validated as in a scene; `file` names the source in errors (SceneError).
+FrameSettings frame_settings_from_json(const nlohmann::json& output, const std::string& file);
 
 }  // namespace debrisbox
