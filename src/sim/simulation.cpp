@@ -91,6 +91,60 @@ inline std::pair<double, double> slot_force(SpringDashpotCoulomb law, Slot& c, d
   return {fn, fs};
 }
 
+// The closest point of a wall element to a disk's centre, as an offset from the centre and its squared
+// length; false when the element does not own that point (closest_point_owned). One definition for the
+// force loop and the joint handover, so both decide alike whether a slot touches.
+struct WallGap {
+  double dx, dy, d2;
+};
+inline bool owned_gap(const WallSegment& s, const std::vector<WallSegment>& all, double px, double py, WallGap& g) {
+  SegmentPoint cp;
+  if (!closest_point_owned(s, all, px, py, cp)) return false;
+  g.dx = cp.cx - px;
+  g.dy = cp.cy - py;
+  g.d2 = g.dx * g.dx + g.dy * g.dy;
+  return true;
+}
+
+// The neighbour that a wall element which does not own the closest point to (px, py) has lost it to: the
+// previous element past its start, the next one past its end (closest_point_owned's two refusals).
+inline std::int32_t lost_to(const WallSegment& s, double px, double py) {
+  return (px - s.ax) * s.ux + (py - s.ay) * s.uy <= 0.0 ? s.prev : s.next;
+}
+
+// Cundall-Strack history across an element joint. A contact whose point passes from an element to its
+// neighbour on the same polyline (prev or next) is one contact: on the step the neighbour takes the closest
+// point over, its slot takes over the tangential spring (the scalar along t = (-ny, nx), which is all 2D
+// keeps) instead of the old slot dropping it and the new one starting from zero. Called only on the rare
+// events where slot `c` has lost ownership while carrying a spring, or begins touching without one.
+// Whichever of the two slots comes first in the sorted list finds the other among the particle's later
+// slots, which this step has not visited yet (a partner earlier in the list has handled the pair already).
+// A valley's two contacts both stay owned, so they never trade; a contact that separates keeps no history.
+void carry_across_joint(WallSlot* c, const WallSlot* end, const std::vector<WallSegment>& segments,
+                        const ParticleState& state, double reach) {
+  const WallSegment& cs = segments[static_cast<std::size_t>(c->seg)];
+  if (cs.prev < 0 && cs.next < 0) return;  // a wall of one element
+  const auto i = static_cast<std::size_t>(c->i);
+  const double px = state.x[i], py = state.y[i], ri = state.radius[i], far = ri + reach;
+  const bool leaving = c->shear != 0.0;  // otherwise c begins touching
+  const std::int32_t c_lost_to = leaving ? lost_to(cs, px, py) : -1;
+  for (WallSlot* n = c + 1; n != end && n->i == c->i; ++n) {
+    if (n->seg != cs.prev && n->seg != cs.next) continue;
+    if ((n->shear != 0.0) == leaving) continue;  // exactly one of the two carries a spring
+    const WallSegment& ns = segments[static_cast<std::size_t>(n->seg)];
+    WallGap g;
+    const bool n_owned = owned_gap(ns, segments, px, py, g);
+    // Leaving: c lost the point to n, which touches now (as the force loop will find it). Beginning: n lost
+    // the point to c.
+    const bool passes = leaving ? n->seg == c_lost_to && n_owned && !(g.d2 >= far * far) && ri - std::sqrt(g.d2) > 0.0
+                                : !n_owned && lost_to(ns, px, py) == c->seg;
+    if (passes) {
+      std::swap(c->shear, n->shear);
+      return;
+    }
+  }
+}
+
 }  // namespace
 
 void Simulation::step() {
@@ -167,31 +221,33 @@ void Simulation::wall_forces() {
     std::fill(seg_fy_.begin(), seg_fy_.end(), 0.0);
     std::fill(seg_moment_.begin(), seg_moment_.end(), 0.0);
   }
-  for (WallSlot& c : detector_.wall_pairs()) {
+  WallSlot* const end = detector_.wall_pairs().data() + detector_.wall_pairs().size();
+  for (WallSlot* slot = detector_.wall_pairs().data(); slot != end; ++slot) {
+    WallSlot& c = *slot;
     const auto i = static_cast<std::size_t>(c.i);
     const auto k = static_cast<std::size_t>(c.seg);
     const WallSegment& s = segments_[k];
     const double px = state_.x[i], py = state_.y[i], ri = state_.radius[i];
-    SegmentPoint cp;
-    if (!closest_point_owned(s, segments_, px, py, cp)) {
-      c.shear = 0.0;
-      continue;
-    }
     // n from the particle to the wall's closest point; the wall plays partner j, at rest.
-    const double dx = cp.cx - px, dy = cp.cy - py;
-    const double d2 = dx * dx + dy * dy;
-    const double far = ri + reach;
-    if (d2 >= far * far) {
+    WallGap g;
+    if (!owned_gap(s, segments_, px, py, g)) {
+      if (c.shear != 0.0) [[unlikely]] carry_across_joint(slot, end, segments_, state_, reach);
       c.shear = 0.0;
       continue;
     }
-    const double d = std::sqrt(d2);
+    const double far = ri + reach;
+    if (g.d2 >= far * far) {
+      c.shear = 0.0;
+      continue;
+    }
+    const double d = std::sqrt(g.d2);
     double nx = -s.uy, ny = s.ux;  // centre exactly on the segment: push along the left normal
     if (d > 0.0) {
-      nx = dx / d;
-      ny = dy / d;
+      nx = g.dx / d;
+      ny = g.dy / d;
     }
     const double overlap = ri - d;
+    if (c.shear == 0.0 && overlap > 0.0) [[unlikely]] carry_across_joint(slot, end, segments_, state_, reach);
     const double li = ri - 0.5 * overlap;
     const double vn = -(state_.vx[i] * nx + state_.vy[i] * ny);
     const double vs = -(-state_.vx[i] * ny + state_.vy[i] * nx) - state_.omega[i] * li;
