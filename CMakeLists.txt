@@ -94,3 +94,4 @@ target_link_libraries(debrisbox_render PUBLIC debrisbox_files PkgConfig::OSMESA 
                       Threads::Threads)
 target_link_libraries(debrisbox_core PUBLIC debrisbox_render)
 # --- end renderer (render/) ---
+include(cmake/fuzz.cmake)

@@ -85,7 +85,8 @@ void bench_frames(double min_seconds) {
   std::printf("%-10s %9s %9s %9s %9s %9s %9s %11s\n", "size", "drawing", "PNG", "I420", "video", "ffmpeg", "all",
               "frames/s");
   RenderStyle style;
-  for (const auto& [w, h] : {std::pair{640, 360}, {854, 480}, {960, 540}, {1280, 720}}) {
+  for (const auto& size : {std::pair{640, 360}, {854, 480}, {960, 540}, {1280, 720}}) {
+    const int w = size.first, h = size.second;  // (lambdas capturing structured bindings need clang >= 16)
     FrameRenderer renderer(w, h);
     const View view = fit_view(0, -5, 150, 80, w, h, 0.0, 0.0);
     std::vector<std::uint8_t> yuv;

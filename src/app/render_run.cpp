@@ -24,14 +24,19 @@ int render_command(const RenderOptions& o) {
   std::string name = "render";
   Vec2d dir{1.0, 0.0};
   try {
-    const auto summary = nlohmann::json::parse(read_file(run / "summary.json"));
+    // A damaged summary.json must be bad input, not a crash: nesting is limited (printing or copying a deeply
+    // nested value recurses once per level), and every element is read with at().
+    const auto summary = nlohmann::json::parse(read_file(run / "summary.json"), [](int depth, auto, auto&) {
+      if (depth > 64) throw std::runtime_error("summary.json: nested deeper than 64 levels");
+      return true;
+    });
     name = summary.at("scene").at("name").get<std::string>();
     // Start from the settings the run was made with, then apply the options.
     const auto& settings = summary.at("settings");
     if (settings.contains("analysis") && settings["analysis"].contains("flow_direction")) {
-      dir = {settings["analysis"]["flow_direction"][0], settings["analysis"]["flow_direction"][1]};
+      dir = {settings.at("analysis").at("flow_direction").at(0), settings.at("analysis").at("flow_direction").at(1)};
     } else if (settings.contains("output") && settings["output"].contains("front_direction")) {
-      dir = {settings["output"]["front_direction"][0], settings["output"]["front_direction"][1]};
+      dir = {settings.at("output").at("front_direction").at(0), settings.at("output").at("front_direction").at(1)};
     }
     // The run's own frame settings (its effective scene, validated as a scene's), if it had frames.
     const auto& out = settings.value("output", nlohmann::json::object());

@@ -55,9 +55,13 @@ std::pair<std::size_t, std::size_t> line_column(const std::string& text, std::si
   return {line, pos - line_start + 1};
 }
 
+// Deeper nesting is refused (scenes nest 6 levels): nlohmann's dump() and copies recurse once per level, and
+// 100 000 nested arrays overflowed the stack (tests/fuzz/regressions/fuzz_scene_loader/).
+constexpr std::size_t kMaxDepth = 100;
+
 // SAX pass over the text that builds nothing: it rejects duplicate keys (nlohmann's DOM parser
-// silently keeps the last one) and reports syntax errors with their position. Linear time (the
-// DOM parser with a callback would be quadratic in the length of arrays of objects).
+// silently keeps the last one) and nesting deeper than kMaxDepth, and reports syntax errors with their
+// position. Linear time (the DOM parser with a callback would be quadratic in the length of arrays of objects).
 class ValidatingSax : public json::json_sax_t {
  public:
   // `base` is the JSON pointer of the text's root in the scene (for an override value).
@@ -72,6 +76,7 @@ class ValidatingSax : public json::json_sax_t {
   bool string(json::string_t&) override { return value(); }
   bool binary(json::binary_t&) override { return value(); }
   bool start_object(std::size_t) override {
+    check_depth();
     stack_.push_back(Frame{true, {}, {}, 0});
     return true;
   }
@@ -86,6 +91,7 @@ class ValidatingSax : public json::json_sax_t {
   }
   bool end_object() override { return end(); }
   bool start_array(std::size_t) override {
+    check_depth();
     stack_.push_back(Frame{false, {}, {}, 0});
     return true;
   }
@@ -111,6 +117,12 @@ class ValidatingSax : public json::json_sax_t {
   bool value() {
     if (!stack_.empty() && !stack_.back().is_object) ++stack_.back().index;
     return true;
+  }
+  void check_depth() const {
+    if (stack_.size() >= kMaxDepth) {
+      throw SceneError(file_, path(stack_.size()),
+                       "at most " + std::to_string(kMaxDepth) + " levels of nested arrays and objects", "deeper nesting");
+    }
   }
   bool end() {
     stack_.pop_back();
@@ -190,6 +202,10 @@ std::string type_phrase(const json& v) {
 void apply_override(json& root, const Override& o, const std::string& file) {
   const auto tokens = pointer_tokens(o.pointer);
   if (!tokens) throw SceneError("", "--set", "/json/pointer=value", json_quote(o.pointer + "=" + o.value));
+  if (tokens->size() > kMaxDepth) {  // each token may create a nested object
+    throw SceneError("", "--set", "a JSON pointer of at most " + std::to_string(kMaxDepth) + " tokens",
+                     std::to_string(tokens->size()) + " tokens");
+  }
 
   json value;
   try {

@@ -1087,3 +1087,27 @@ TEST(JsonReader, EscapesPointerTokens) {
 
 }  // namespace
 }  // namespace debrisbox
+
+namespace debrisbox {
+namespace {
+
+// Found by fuzzing (tests/fuzz/regressions/fuzz_scene_loader/): 100 000 nested arrays overflowed the stack
+// when the error message printed the value (nlohmann's dump() recurses per level), and so did a deeply
+// nested override value or a --set pointer of 80 000 tokens. Deep nesting is now refused, quickly.
+TEST(SceneErrors, DeepNestingIsRefusedInsteadOfOverflowingTheStack) {
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  const SceneError e = load_error(R"({"name": )" + deep + "}");
+  EXPECT_EQ(e.json_path().rfind("/name/0/0/0", 0), 0u) << e.json_path();
+  EXPECT_CONTAINS(e.expected(), "at most 100 levels");
+  const std::string nested_value = std::string(20000, '[') + std::string(20000, ']');
+  const SceneError o = load_error(kMinimal, {Override{"/description", nested_value}});
+  EXPECT_CONTAINS(o.expected(), "at most 100 levels");
+  std::string pointer;
+  for (int i = 0; i < 80000; ++i) pointer += "/a";
+  const SceneError p = load_error(kMinimal, {Override{pointer, "1"}});
+  EXPECT_EQ(p.json_path(), "--set");
+  EXPECT_CONTAINS(p.expected(), "at most 100 tokens");
+}
+
+}  // namespace
+}  // namespace debrisbox
