@@ -81,10 +81,10 @@ FrameWorker::~FrameWorker() {
   unbind_caller();
 }
 
-std::filesystem::path FrameWorker::frame_path(int index) const {
+std::filesystem::path FrameWorker::frame_file(const std::filesystem::path& output_dir, int index) {
   char name[32];
   std::snprintf(name, sizeof name, "frame_%05d.png", index);
-  return output_dir_ / "frames" / name;
+  return output_dir / "frames" / name;
 }
 
 bool FrameWorker::submit(FrameSnapshot snapshot) {
@@ -94,6 +94,7 @@ bool FrameWorker::submit(FrameSnapshot snapshot) {
   stats_.submit_wait_seconds += seconds_since(t0);
   if (error_ || closing_) return false;
   queue_.push_back(std::move(snapshot));
+  ++submitted_;
   lock.unlock();
   not_empty_.notify_one();
   return true;
@@ -107,6 +108,11 @@ bool FrameWorker::failed() const {
 FrameWorker::Stats FrameWorker::stats() const {
   std::lock_guard lock(mutex_);
   return stats_;
+}
+
+void FrameWorker::wait_idle() {
+  std::unique_lock lock(mutex_);
+  idle_.wait(lock, [&] { return stats_.frames >= submitted_ || error_ || finished_; });
 }
 
 void FrameWorker::finish() {
@@ -160,7 +166,7 @@ void FrameWorker::run() {
         std::filesystem::create_directories(output_dir_ / "frames");
         if (!video_path_.empty()) {
           video = std::make_unique<VideoEncoder>(video_path_, view.width_px, view.height_px, fps_,
-                                                 options_.x264_preset);
+                                                 options_.x264_preset, options_.x264_threads);
         }
       }
       const std::vector<std::uint8_t>& rgb = renderer->draw(snap, view, style_);
@@ -172,16 +178,17 @@ void FrameWorker::run() {
                 false);
       const double t_png = seconds_since(t0);
 
+      if (options_.after_frame) options_.after_frame(snap);
       t0 = std::chrono::steady_clock::now();
       if (video) video->add_frame(rgb);
       const double t_video = seconds_since(t0);
-      if (options_.after_frame) options_.after_frame(snap);
       ++written;
       std::lock_guard lock(mutex_);
       stats_.frames = written;
       stats_.render_seconds += t_render;
       stats_.png_seconds += t_png;
       stats_.video_seconds += t_video;
+      idle_.notify_all();
     }
     if (video) {
       const auto t0 = std::chrono::steady_clock::now();
@@ -201,6 +208,7 @@ void FrameWorker::run() {
     queue_.clear();
   }
   not_full_.notify_all();  // a producer blocked on a full queue sees the failure
+  idle_.notify_all();
 }
 
 }  // namespace debrisbox

@@ -34,6 +34,7 @@ class FrameWorker {
     // debris_flow.json (960x540), "ultrafast" took 1.1 s of CPU against 2.5 s for "veryfast" (and more for
     // ffmpeg's default "medium"), for a file 3.3 times as large (5.9 MB).
     std::string x264_preset = "ultrafast";
+    int x264_threads = 0;            // 0: x264's default (see VideoEncoder)
     int first_index = 0;             // number of the first PNG (e.g. to continue a resumed run's frames)
     // Niceness of the worker thread, inherited by the threads it starts (llvmpipe's) and by ffmpeg: at 10 the
     // simulation keeps its core and rendering takes what is left; 0 keeps the caller's priority.
@@ -43,8 +44,8 @@ class FrameWorker {
     // destruction restores the creator's CPUs. Unbound, the scheduler moved the simulation onto the
     // renderer's CPU whenever the worker woke it (README, "Rendering cost").
     bool bind_threads = true;
-    // Called on the worker thread with each snapshot once its frame is written (e.g. to archive it); an
-    // exception from it fails the worker like a rendering error.
+    // Called on the worker thread with each snapshot once its PNG is written, before the video gets it (e.g.
+    // to archive it); an exception from it fails the worker like a rendering error.
     std::function<void(const FrameSnapshot&)> after_frame;
   };
 
@@ -71,13 +72,18 @@ class FrameWorker {
   // failed: the error itself comes from finish(), so the caller need not check on every frame.
   bool submit(FrameSnapshot snapshot);
 
+  // Blocks until every snapshot submitted so far is written (PNG, after_frame, video), or the worker failed:
+  // a checkpoint's view of the frames is then complete.
+  void wait_idle();
+
   // Renders what is queued, joins the thread and closes the video. Rethrows the worker's first exception.
   // Idempotent (later calls do nothing).
   void finish();
 
   bool failed() const;
   Stats stats() const;  // complete after finish()
-  std::filesystem::path frame_path(int index) const;  // output_dir/frames/frame_00042.png
+  std::filesystem::path frame_path(int index) const { return frame_file(output_dir_, index); }
+  static std::filesystem::path frame_file(const std::filesystem::path& output_dir, int index);  // .../frames/frame_00042.png
   // Frames already in output_dir/frames are overwritten by number, never deleted: a shorter re-render
   // into the same folder leaves the old higher-numbered files.
 
@@ -91,7 +97,8 @@ class FrameWorker {
   Options options_;
 
   mutable std::mutex mutex_;
-  std::condition_variable not_empty_, not_full_;
+  std::condition_variable not_empty_, not_full_, idle_;
+  int submitted_ = 0;
   std::deque<FrameSnapshot> queue_;
   bool closing_ = false;   // no more snapshots: finish the queue
   bool abandon_ = false;   // destructor without finish(): drop the queue

@@ -2,7 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -60,28 +60,64 @@ std::string format_fps(double fps) {
 
 }  // namespace
 
-bool VideoEncoder::on_path(const std::string& name) {
+namespace {
+
+// The executable `name` on PATH, or empty.
+std::string find_on_path(const std::string& name) {
   const char* path = std::getenv("PATH");
-  if (!path) return false;
+  if (!path) return {};
   std::string_view rest(path);
   while (true) {
     const auto colon = rest.find(':');
     std::string dir(rest.substr(0, colon));
     if (dir.empty()) dir = ".";
-    if (::access((dir + "/" + name).c_str(), X_OK) == 0) return true;
-    if (colon == std::string_view::npos) return false;
+    const std::string candidate = dir + "/" + name;
+    if (::access(candidate.c_str(), X_OK) == 0) return candidate;
+    if (colon == std::string_view::npos) return {};
     rest.remove_prefix(colon + 1);
   }
 }
 
-VideoEncoder::VideoEncoder(std::filesystem::path output, int width, int height, double fps, std::string preset)
+// Starts ffmpeg (`exe`, found beforehand: only async-signal-safe calls run between fork and exec) reading
+// `input`, its messages to `log`. It runs in a process group of its own, so that a Ctrl-C at the terminal
+// reaches debrisbox alone (which writes a checkpoint, then stops ffmpeg itself), and it dies with the thread
+// that started it (PR_SET_PDEATHSIG): a debrisbox killed by SIGKILL must not leave an ffmpeg behind, still
+// writing a video nobody will use into the folder that a resumed run is clearing. Returns 0 or an errno.
+int start_ffmpeg(const std::string& exe, char* const* argv, int input, const char* log, pid_t& child) {
+  const pid_t parent = ::getpid();
+  const pid_t pid = ::fork();
+  if (pid < 0) return errno;
+  if (pid == 0) {
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) ::_exit(127);  // the parent died before prctl took effect
+    ::setpgid(0, 0);
+    const int err = ::open(log, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    const int out = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+    if (err < 0 || out < 0 || ::dup2(input, STDIN_FILENO) < 0 || ::dup2(out, STDOUT_FILENO) < 0 ||
+        ::dup2(err, STDERR_FILENO) < 0) {
+      ::_exit(127);
+    }
+    ::execve(exe.c_str(), argv, environ);
+    ::_exit(127);
+  }
+  child = pid;
+  return 0;
+}
+
+}  // namespace
+
+bool VideoEncoder::on_path(const std::string& name) { return !find_on_path(name).empty(); }
+
+VideoEncoder::VideoEncoder(std::filesystem::path output, int width, int height, double fps, std::string preset,
+                           int threads)
     : output_(std::move(output)), width_(width), height_(height) {
   if (width <= 0 || height <= 0 || width % 2 != 0 || height % 2 != 0) {
     throw std::invalid_argument("video " + output_.string() + ": size " + std::to_string(width) + "x" +
                                 std::to_string(height) + " must be positive and even (yuv420p)");
   }
   if (!(fps > 0)) throw std::invalid_argument("video " + output_.string() + ": frame rate must be > 0");
-  if (!on_path("ffmpeg")) {
+  const std::string ffmpeg = find_on_path("ffmpeg");
+  if (ffmpeg.empty()) {
     throw std::runtime_error("video " + output_.string() +
                              ": ffmpeg is not on PATH (Debian: apt-get install ffmpeg)");
   }
@@ -89,8 +125,11 @@ VideoEncoder::VideoEncoder(std::filesystem::path output, int width, int height, 
   std::error_code ec;
   if (!dir.empty()) std::filesystem::create_directories(dir, ec);
   if (ec) throw std::runtime_error("video " + output_.string() + ": cannot create the directory: " + ec.message());
-  temp_ = dir / (output_.stem().string() + ".tmp" + output_.extension().string());
-  log_ = dir / (output_.stem().string() + ".tmp.log");
+  // Hidden temporary names with this process's id, like every other temporary file of debrisbox, so that a
+  // later run into the folder recognises what a killed one left (app/output_folder.h).
+  const std::string pid = std::to_string(::getpid());
+  temp_ = dir / ("." + output_.filename().string() + ".tmp." + pid);
+  log_ = dir / ("." + output_.filename().string() + ".log.tmp." + pid);
 
   const std::string size = std::to_string(width) + "x" + std::to_string(height);
   // The frames arrive as I420 (yuv420.h), BT.709 at limited range, and the stream is tagged so.
@@ -98,6 +137,7 @@ VideoEncoder::VideoEncoder(std::filesystem::path output, int width, int height, 
                                    "yuv420p", "-video_size", size, "-framerate", format_fps(fps), "-i", "-",
                                    "-c:v", "libx264"};
   if (!preset.empty()) args.insert(args.end(), {"-preset", preset});
+  if (threads > 0) args.insert(args.end(), {"-threads", std::to_string(threads)});
   // -f mp4: the format must not depend on the file name's extension.
   args.insert(args.end(), {"-pix_fmt", "yuv420p", "-colorspace", "bt709", "-color_primaries", "bt709", "-color_trc",
                            "bt709", "-color_range", "tv", "-movflags", "+faststart", "-f", "mp4", temp_.string()});
@@ -111,14 +151,7 @@ VideoEncoder::VideoEncoder(std::filesystem::path output, int width, int height, 
   if (::pipe2(fds, O_CLOEXEC) != 0) {
     throw std::runtime_error("video " + output_.string() + ": pipe: " + std::strerror(errno));
   }
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);
-  // ffmpeg's messages go to a log beside the video, quoted in the exception if it fails.
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  const int rc = posix_spawnp(&pid_, "ffmpeg", &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
+  const int rc = start_ffmpeg(ffmpeg, argv.data(), fds[0], log_.c_str(), pid_);
   ::close(fds[0]);
   if (rc != 0) {
     ::close(fds[1]);

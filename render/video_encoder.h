@@ -1,7 +1,7 @@
 // An H.264 MP4 (yuv420p, +faststart: plays in browsers) made by piping frames into Debian's ffmpeg (converted
 // from RGB to I420 here: yuv420.h).
 // ffmpeg runs as a child process, so encoding also runs in parallel with whoever produces the frames.
-// The video appears at its path only when close() succeeds (written as OUT.tmp.mp4, then renamed).
+// The video appears at its path only when close() succeeds (written as .NAME.tmp.PID beside it, then renamed).
 #pragma once
 
 #include <sys/types.h>
@@ -17,8 +17,11 @@ class VideoEncoder {
  public:
   // Starts `ffmpeg` (found on PATH). width and height must be even (yuv420p halves the chroma) and fps > 0:
   // std::invalid_argument otherwise. `preset`: libx264's -preset (empty: ffmpeg's default, "medium").
+  // `threads`: libx264's threads (0: its default, from the CPUs this process may use). x264 writes the number
+  // into the stream, so two encodings of the same frames are byte-identical only with the same number.
   // Throws std::runtime_error when ffmpeg cannot be started (e.g. not installed).
-  VideoEncoder(std::filesystem::path output, int width, int height, double fps, std::string preset = {});
+  VideoEncoder(std::filesystem::path output, int width, int height, double fps, std::string preset = {},
+               int threads = 0);
   // Without a successful close(): stops ffmpeg and removes the partial video.
   ~VideoEncoder();
   VideoEncoder(const VideoEncoder&) = delete;

@@ -35,7 +35,9 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output", run.output_dir, "output folder (default out/<scene name>/)");
   app.add_option("--set", sets, "override a scene value: /json/pointer=value (repeatable)");
   app.add_option("--until", run.until, "stop at this simulated time (s) instead of /time/end");
-  app.add_option("--resume", run.resume, "continue this scene from one of its checkpoints");
+  app.add_option("--resume", run.resume,
+                 "continue this scene: from a checkpoint FILE, from the newest valid checkpoint of a run folder DIR, "
+                 "or 'auto' (of the output folder)");
   app.add_option("--cache", run.cache_dir, "folder for cached prerequisite states (default out/.cache/)");
   app.add_flag("-q,--quiet", run.quiet, "no progress line and no closing line");
   app.add_flag("--no-render", run.no_render, "skip frames, video and plots");

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "analysis/deposit.h"
 #include "analysis/head_sample.h"
@@ -36,13 +37,15 @@ constexpr double kPaperDepositLength = 86.8, kPaperDepositThickness = 10.7;
 
 }  // namespace
 
-FlowAnalyses::FlowAnalyses(const Scene& scene, ParticleState reference)
+FlowAnalyses::FlowAnalyses(const Scene& scene, ParticleState reference, std::filesystem::path dir,
+                           std::string provenance)
     : settings_(*scene.analysis),
       bed_(bed_polyline(scene)),
       dt_(scene.time.dt),
-      rho_s_(scene.density),
+      density_(scene.density),
+      dir_(std::move(dir)),
+      head_("# " + provenance + "\n"),
       reference_(std::move(reference)) {
-  if (scene.water) rho_w_ = scene.water->density;
   mean_csv_ = "time_s,mean_speed_m_per_s,mean_flow_velocity_m_per_s";
   if (settings_.plain_start) mean_csv_ += ",head_sample_count,head_sample_mean_velocity_m_per_s";
   mean_csv_ += "\n";
@@ -72,7 +75,7 @@ nlohmann::json deposit_json(const Deposit& dep, double time, bool settled) {
 
 }  // namespace
 
-void FlowAnalyses::row(const Simulation& sim) {
+void FlowAnalyses::on_row(const Simulation& sim) {
   const ParticleState& s = sim.state();
   const double t = sim.time();
   const Vec2d d = settings_.flow_direction;
@@ -105,7 +108,7 @@ void FlowAnalyses::row(const Simulation& sim) {
   std::snprintf(line, sizeof line, "%.6f,%d,%.6g,%.6g,%.6g,%.6g\n", t, sc.isolated, sc.isolated_fraction,
                 sc.max_height, vr.roughness, vr.rms_deviation);
   metrics_csv_ += line;
-  max_isolated_ = std::max(max_isolated_, sc.isolated);
+  max_isolated_ = std::max<std::int64_t>(max_isolated_, sc.isolated);
   max_height_ = std::max(max_height_, sc.max_height);
   // Averaged only while the flow moves (>= 1 m/s): at rest the ratio is noise over nothing.
   if (vr.count > 0 && vr.mean_speed >= 1.0) {
@@ -122,7 +125,7 @@ void FlowAnalyses::row(const Simulation& sim) {
     record_field(sim);
     ++next_field_;
   }
-  if (!deposit_ && t > sim.time_origin() + 0.5 && std::abs(deposit_velocity) < settings_.deposit_velocity) {
+  if (deposit_.is_null() && t > sim.time_origin() + 0.5 && std::abs(deposit_velocity) < settings_.deposit_velocity) {
     deposit_ = deposit_json(measure_deposit(s, bed_, d), t, true);
   }
 }
@@ -151,7 +154,8 @@ void FlowAnalyses::record_profile(const Simulation& sim, const std::vector<int>*
   std::snprintf(line, sizeof line, "%.6f,%.6g,%.6g,%d,%.9g,%.9g,%.6g,%.6g,%.6g\n", p.time, center, p.depth, p.count,
                 p.surface_velocity, p.mean_velocity, p.mean_to_surface, p.takahashi_residual, p.solid_fraction);
   fits_csv_ += line;
-  profiles_.push_back(p);
+  profiles_.push_back({{"time", p.time}, {"depth_m", p.depth}, {"surface_velocity_m_per_s", p.surface_velocity},
+                       {"mean_to_surface", p.mean_to_surface}, {"takahashi_residual", p.takahashi_residual}});
 }
 
 void FlowAnalyses::record_field(const Simulation& sim) {
@@ -167,91 +171,128 @@ void FlowAnalyses::record_field(const Simulation& sim) {
   fields_.emplace_back(sim.time(), std::move(csv));
 }
 
-void FlowAnalyses::estimate_wall_load(const Simulation& sim, const std::string& wall, Vec2d base, Vec2d normal) {
-  // Kept: the largest estimate over the first 3 s after the impact, i.e. the design load of the flow's
-  // densest, fastest arrival (the head alone is too sparse to define a bulk density).
-  if (wall_estimates_.contains(wall) && sim.time() > wall_estimates_[wall]["impact_time"].get<double>() + 3.0) return;
-  const Vec2d d = settings_.flow_direction;
-  // The flow arriving at the wall: a section 15 m upstream of its base, 10 m each way along the flow.
-  const double s_wall = base.x * d.x + base.y * d.y;
-  const VelocityProfile p = velocity_profile(sim.state(), bed_, d, s_wall - 15.0, 10.0, settings_.profile_layers);
-  const double c = p.solid_fraction;
-  const double rho = rho_s_ * c + (rho_w_ ? *rho_w_ * (1.0 - c) : 0.0);
-  const double v = p.mean_velocity;
-  const double h = p.depth;
-  // The normal of the wall against the flow direction: only that component of v loads it.
-  const double vn = v * std::abs(normal.x * d.x + normal.y * d.y);
-  const double force = settings_.wall_alpha * rho * vn * vn * h;
-  const double impact = wall_estimates_.contains(wall) ? wall_estimates_[wall]["impact_time"].get<double>() : sim.time();
-  if (wall_estimates_.contains(wall) && force <= wall_estimates_[wall]["design_force_N_per_m"].get<double>()) return;
-  wall_estimates_[wall] = {{"time", sim.time()},
-                           {"impact_time", impact},
-                           {"alpha", settings_.wall_alpha},
-                           {"upstream_velocity_m_per_s", v},
-                           {"upstream_depth_m", h},
-                           {"solid_fraction", c},
-                           {"bulk_density_kg_per_m3", rho},
-                           {"design_force_N_per_m", force},
-                           {"formula", "F = alpha rho v^2 h per unit width, rho = rho_s c + rho_w (1 - c)"}};
-}
-
-void FlowAnalyses::write(const Simulation& sim, const std::string& dir, const std::string& provenance,
-                         nlohmann::json& summary) const {
-  const std::string head = "# " + provenance + "\n";
-  write_file_atomically(dir + "/mean_velocity.csv", head + mean_csv_);
-  write_file_atomically(dir + "/flow_metrics.csv", head + metrics_csv_);
+void FlowAnalyses::write_files(const Simulation& sim, Stage stage) {
+  write_file_atomically(dir_ / "mean_velocity.csv", head_ + mean_csv_);
+  write_file_atomically(dir_ / "flow_metrics.csv", head_ + metrics_csv_);
   if (!settings_.profile_times.empty()) {
-    write_file_atomically(dir + "/velocity_profiles.csv", head + profiles_csv_);
-    write_file_atomically(dir + "/profile_fits.csv", head + fits_csv_);
+    write_file_atomically(dir_ / "velocity_profiles.csv", head_ + profiles_csv_);
+    write_file_atomically(dir_ / "profile_fits.csv", head_ + fits_csv_);
   }
   for (const auto& [t, csv] : fields_) {
-    write_file_atomically(dir + "/fields/t" + fmt("%.6g", t) + ".csv", head + csv);
+    write_file_atomically(dir_ / "fields" / ("t" + fmt("%.6g", t) + ".csv"), head_ + csv);
   }
+  if (stage == Stage::end) write_segregation(sim);
+}
 
-  // Boulder concentration (section 6): passes per radius class, radii by rank from the head.
+// Boulder concentration (section 6): passes per radius class, radii by rank from the head.
+void FlowAnalyses::write_segregation(const Simulation& sim) const {
   const Vec2d d = settings_.flow_direction;
   const ParticleState& now = sim.state();
-  std::string passes_csv = head + "radius_lo_m,radius_hi_m,count,mean_passes\n";
+  std::string passes_csv = head_ + "radius_lo_m,radius_hi_m,count,mean_passes\n";
   char line[192];
   for (const RadiusClassPasses& c : passes_by_radius(reference_, now, d, settings_.radius_class_width)) {
     std::snprintf(line, sizeof line, "%.4f,%.4f,%d,%.6g\n", c.r_lo, c.r_hi, c.count, c.mean_passes);
     passes_csv += line;
   }
-  write_file_atomically(dir + "/passes_by_radius.csv", passes_csv);
+  write_file_atomically(dir_ / "passes_by_radius.csv", passes_csv);
   const HeadRadii before = head_radii(reference_, d, settings_.head_count);
   const HeadRadii after = head_radii(now, d, settings_.head_count);
-  std::string ranks_csv = head + "rank,radius_initial_m,radius_final_m\n";
+  std::string ranks_csv = head_ + "rank,radius_initial_m,radius_final_m\n";
   for (std::size_t k = 0; k < std::max(before.rank.size(), after.rank.size()); ++k) {
     std::snprintf(line, sizeof line, "%zu,%s,%s\n", k + 1,
                   k < before.radius.size() ? fmt("%.4f", before.radius[k]).c_str() : "",
                   k < after.radius.size() ? fmt("%.4f", after.radius[k]).c_str() : "");
     ranks_csv += line;
   }
-  write_file_atomically(dir + "/head_radii.csv", ranks_csv);
+  write_file_atomically(dir_ / "head_radii.csv", ranks_csv);
+}
 
-  nlohmann::json a;
+void FlowAnalyses::summarise(const Simulation& sim, nlohmann::json& summary, nlohmann::json&) const {
+  const Vec2d d = settings_.flow_direction;
+  const HeadRadii before = head_radii(reference_, d, settings_.head_count);
+  const HeadRadii after = head_radii(sim.state(), d, settings_.head_count);
+  nlohmann::json& a = summary["analysis"];  // shared with the wall probes' design estimates
   a["mean_flow_velocity_end_m_per_s"] = last_mean_velocity_;
   a["scattering"] = {{"max_isolated", max_isolated_}, {"max_height_above_bed_m", max_height_}};
-  a["velocity_roughness_mean"] = roughness_rows_ ? roughness_sum_ / roughness_rows_ : 0.0;
-  a["velocity_deviation_rms_mean_m_per_s"] = roughness_rows_ ? deviation_sum_ / roughness_rows_ : 0.0;
+  const double rows = static_cast<double>(roughness_rows_);
+  a["velocity_roughness_mean"] = roughness_rows_ ? roughness_sum_ / rows : 0.0;
+  a["velocity_deviation_rms_mean_m_per_s"] = roughness_rows_ ? deviation_sum_ / rows : 0.0;
   a["segregation"] = {{"head_count", settings_.head_count},
                       {"initial", {{"slope_m_per_rank", before.slope}, {"intercept_m", before.intercept},
                                    {"mean_radius_m", before.mean_radius}}},
                       {"final", {{"slope_m_per_rank", after.slope}, {"intercept_m", after.intercept},
                                  {"mean_radius_m", after.mean_radius}}}};
-  nlohmann::json fits = nlohmann::json::array();
-  for (const VelocityProfile& p : profiles_) {
-    fits.push_back({{"time", p.time}, {"depth_m", p.depth}, {"surface_velocity_m_per_s", p.surface_velocity},
-                    {"mean_to_surface", p.mean_to_surface}, {"takahashi_residual", p.takahashi_residual}});
-  }
-  a["profiles"] = fits;
-  if (deposit_) {
-    a["deposit"] = *deposit_;
+  a["profiles"] = profiles_;
+  if (!deposit_.is_null()) {
+    a["deposit"] = deposit_;
   } else if (settings_.plain_start) {
-    a["deposit"] = deposit_json(measure_deposit(now, bed_, d), sim.time(), false);
+    a["deposit"] = deposit_json(measure_deposit(sim.state(), bed_, d), sim.time(), false);
   }
-  if (!wall_estimates_.empty()) a["wall_design_estimates"] = wall_estimates_;
-  summary["analysis"] = a;
+}
+
+namespace {
+
+// The reference state's arrays that the segregation analysis reads (masses follow from the density).
+void save_particles(BinaryWriter& out, const ParticleState& s) {
+  for (const auto* v : {&s.x, &s.y, &s.vx, &s.vy, &s.radius}) out.vec(*v);
+  out.vec(s.fixed);
+  out.vec(s.alive);
+}
+
+ParticleState restore_particles(BinaryReader& in, double density) {
+  ParticleState s;
+  std::vector<double> x = in.vec<double>();
+  s.resize(x.size());
+  s.x = std::move(x);
+  for (auto* v : {&s.y, &s.vx, &s.vy, &s.radius}) *v = in.vec<double>();
+  s.fixed = in.vec<std::uint8_t>();
+  s.alive = in.vec<std::uint8_t>();
+  for (const auto* v : {&s.y, &s.vx, &s.vy, &s.radius}) {
+    if (v->size() != s.size()) throw std::runtime_error("analyses: inconsistent reference state");
+  }
+  if (s.fixed.size() != s.size() || s.alive.size() != s.size()) {
+    throw std::runtime_error("analyses: inconsistent reference state");
+  }
+  for (std::size_t i = 0; i < s.size(); ++i) s.set_mass_properties(i, density);
+  return s;
+}
+
+}  // namespace
+
+void FlowAnalyses::save(BinaryWriter& out) const {
+  save_particles(out, reference_);
+  out.u64(next_profile_);
+  out.u64(next_field_);
+  for (const std::string* csv : {&mean_csv_, &metrics_csv_, &profiles_csv_, &fits_csv_}) out.str(*csv);
+  out.u64(fields_.size());
+  for (const auto& [t, csv] : fields_) {
+    out.f64(t);
+    out.str(csv);
+  }
+  save_json(out, profiles_);
+  save_json(out, deposit_);
+  for (double v : {roughness_sum_, deviation_sum_, max_height_, last_mean_velocity_}) out.f64(v);
+  out.u64(static_cast<std::uint64_t>(roughness_rows_));
+  out.u64(static_cast<std::uint64_t>(max_isolated_));
+}
+
+void FlowAnalyses::restore(BinaryReader& in) {
+  reference_ = restore_particles(in, density_);
+  next_profile_ = in.u64();
+  next_field_ = in.u64();
+  for (std::string* csv : {&mean_csv_, &metrics_csv_, &profiles_csv_, &fits_csv_}) *csv = in.str();
+  const std::uint64_t fields = in.u64();
+  if (fields > in.remaining() / 16) throw std::runtime_error("analyses: corrupt field count");
+  fields_.resize(static_cast<std::size_t>(fields));
+  for (auto& [t, csv] : fields_) {
+    t = in.f64();
+    csv = in.str();
+  }
+  profiles_ = restore_json(in);
+  deposit_ = restore_json(in);
+  for (double* v : {&roughness_sum_, &deviation_sum_, &max_height_, &last_mean_velocity_}) *v = in.f64();
+  roughness_rows_ = static_cast<std::int64_t>(in.u64());
+  max_isolated_ = static_cast<std::int64_t>(in.u64());
 }
 
 }  // namespace debrisbox

@@ -1,33 +1,38 @@
 // The paper's analyses as one observer, driven by a scene's `analysis` block: mean velocity (Figs 12,
 // 24), scattering and velocity-field roughness (conclusions 3 and 4), velocity profiles with Takahashi's
 // fit (Figs 5, 6, 22, 23), per-particle velocity fields (Figs 7-11, 20, 21, 25), the deposit (Fig. 25),
-// boulder concentration (Figs 26-31) and the hydrodynamic design estimate beside a wall probe (Fig. 17).
-// It reads the state at output times and writes CSVs; headline numbers go into summary.json.
+// and boulder concentration (Figs 26-31). (The design estimate beside a wall probe, Fig. 17, is the wall
+// probe's: analysis/wall_load_estimate.h.) It reads the state at output times and writes CSVs; headline
+// numbers go into summary.json.
 #pragma once
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "analysis/bed_geometry.h"
+#include "analysis/observer.h"
 #include "analysis/velocity_profile.h"
 #include "scene/scene.h"
 #include "sim/simulation.h"
 
 namespace debrisbox {
 
-class FlowAnalyses {
+class FlowAnalyses : public Observer {
  public:
   // `reference` is the state the segregation analysis measures from (the assembly at its release).
-  FlowAnalyses(const Scene& scene, ParticleState reference);
+  // Files go to `dir`, each headed by `provenance`.
+  FlowAnalyses(const Scene& scene, ParticleState reference, std::filesystem::path dir, std::string provenance);
 
-  // At every output time.
-  void row(const Simulation& sim);
-  // Once a wall probe has felt the flow: the design estimate from the flow just upstream of it.
-  void estimate_wall_load(const Simulation& sim, const std::string& wall, Vec2d base, Vec2d normal);
-  void write(const Simulation& sim, const std::string& dir, const std::string& provenance,
-             nlohmann::json& summary) const;
+  std::string name() const override { return "analyses"; }
+  void on_row(const Simulation& sim) override;
+  // The time series at every stage; the segregation files (which compare the end with the release) at the end.
+  void write_files(const Simulation& sim, Stage stage) override;
+  void summarise(const Simulation& sim, nlohmann::json& summary, nlohmann::json& process) const override;
+  void save(BinaryWriter& out) const override;
+  void restore(BinaryReader& in) override;
 
  private:
   bool due(const std::vector<double>& times, std::size_t next, double t) const;
@@ -35,22 +40,26 @@ class FlowAnalyses {
   void record_profile(const Simulation& sim, const std::vector<int>* head);
   void record_field(const Simulation& sim);
 
+  void write_segregation(const Simulation& sim) const;
+
+  // Settings, fixed for the run.
   AnalysisSettings settings_;
   Bed bed_;
   double dt_;
-  double rho_s_;
-  std::optional<double> rho_w_;
+  double density_;
+  std::filesystem::path dir_;
+  std::string head_;  // the provenance line that heads every file
+  // State: what save() and restore() carry.
   ParticleState reference_;
-  std::size_t next_profile_ = 0, next_field_ = 0;
+  std::uint64_t next_profile_ = 0, next_field_ = 0;
   std::string mean_csv_, metrics_csv_, profiles_csv_, fits_csv_;
   std::vector<std::pair<double, std::string>> fields_;  // time, CSV text
-  std::vector<VelocityProfile> profiles_;
+  nlohmann::json profiles_ = nlohmann::json::array();   // the fits' headline numbers, for the summary
   double roughness_sum_ = 0.0, deviation_sum_ = 0.0;
-  int roughness_rows_ = 0;
-  int max_isolated_ = 0;
+  std::int64_t roughness_rows_ = 0;
+  std::int64_t max_isolated_ = 0;
   double max_height_ = 0.0;
-  std::optional<nlohmann::json> deposit_;
-  nlohmann::json wall_estimates_ = nlohmann::json::object();
+  nlohmann::json deposit_;  // null until measured
   double last_mean_velocity_ = 0.0;
 };
 

@@ -3,6 +3,9 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <stdexcept>
+
+#include "io/atomic_file.h"
 
 namespace debrisbox {
 
@@ -34,6 +37,9 @@ SeriesRow measure_series_row(const Simulation& sim, Vec2d dir) {
   return row;
 }
 
+Series::Series(std::filesystem::path file, std::string provenance, Vec2d front_direction)
+    : file_(std::move(file)), provenance_(std::move(provenance)), front_direction_(front_direction) {}
+
 std::string Series::header() {
   return "time_s,kinetic_energy_J_per_m,mean_speed_m_per_s,max_speed_m_per_s,front_m,contacts,"
          "max_overlap_ratio,alive";
@@ -48,10 +54,46 @@ void Series::add(const SeriesRow& r) {
   last_ = r;
 }
 
-std::string Series::csv(const std::string& provenance) const {
-  std::string out = "# " + provenance + "\n" + header() + "\n";
+std::string Series::csv() const {
+  std::string out = "# " + provenance_ + "\n" + header() + "\n";
   for (const std::string& l : lines_) out += l + "\n";
   return out;
+}
+
+void Series::write_files(const Simulation&, Stage) {
+  if (!file_.empty()) write_file_atomically(file_, csv());
+}
+
+void Series::summarise(const Simulation&, nlohmann::json& summary, nlohmann::json&) const {
+  if (lines_.empty()) return;
+  const SeriesRow& r = last_;
+  summary["final"] = {{"kinetic_energy", r.kinetic_energy}, {"mean_speed", r.mean_speed},
+                      {"max_speed", r.max_speed},        {"front", r.front},
+                      {"contacts", r.contacts},          {"max_overlap_ratio", r.max_overlap_ratio}};
+}
+
+void Series::save(BinaryWriter& out) const {
+  out.u64(lines_.size());
+  for (const std::string& l : lines_) out.str(l);
+  for (double v : {last_.time, last_.kinetic_energy, last_.mean_speed, last_.max_speed, last_.front,
+                   last_.max_overlap_ratio}) {
+    out.f64(v);
+  }
+  out.u64(static_cast<std::uint64_t>(last_.contacts));
+  out.u64(static_cast<std::uint64_t>(last_.alive));
+}
+
+void Series::restore(BinaryReader& in) {
+  const std::uint64_t n = in.u64();
+  if (n > in.remaining() / 8) throw std::runtime_error("series: corrupt row count");
+  lines_.resize(static_cast<std::size_t>(n));
+  for (std::string& l : lines_) l = in.str();
+  for (double* v : {&last_.time, &last_.kinetic_energy, &last_.mean_speed, &last_.max_speed, &last_.front,
+                    &last_.max_overlap_ratio}) {
+    *v = in.f64();
+  }
+  last_.contacts = static_cast<std::int64_t>(in.u64());
+  last_.alive = static_cast<std::int64_t>(in.u64());
 }
 
 }  // namespace debrisbox

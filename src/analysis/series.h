@@ -1,9 +1,11 @@
 // series.csv: one row per output interval with the flow's bulk numbers.
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
+#include "analysis/observer.h"
 #include "scene/scene.h"
 #include "sim/simulation.h"
 
@@ -22,18 +24,30 @@ struct SeriesRow {
 
 SeriesRow measure_series_row(const Simulation& sim, Vec2d front_direction);
 
-class Series {
+class Series : public Observer {
  public:
+  // `file` empty: rows are kept (the summary's final numbers, the stop condition) but no file is written.
+  Series(std::filesystem::path file, std::string provenance, Vec2d front_direction);
+
   static std::string header();
   void add(const SeriesRow& row);
   // The CSV text: a provenance comment line, the header, then every row.
-  std::string csv(const std::string& provenance) const;
-  // Rows are kept as text so that a resumed run reproduces the file byte for byte.
-  const std::vector<std::string>& lines() const { return lines_; }
-  void set_lines(std::vector<std::string> lines) { lines_ = std::move(lines); }
+  std::string csv() const;
+  bool empty() const { return lines_.empty(); }
   const SeriesRow& last() const { return last_; }
 
+  std::string name() const override { return "series"; }
+  void on_row(const Simulation& sim) override { add(measure_series_row(sim, front_direction_)); }
+  void write_files(const Simulation& sim, Stage stage) override;
+  void summarise(const Simulation& sim, nlohmann::json& summary, nlohmann::json& process) const override;
+  void save(BinaryWriter& out) const override;
+  void restore(BinaryReader& in) override;
+
  private:
+  std::filesystem::path file_;
+  std::string provenance_;
+  Vec2d front_direction_;
+  // Rows are kept as the text written, so that a resumed run reproduces the file byte for byte.
   std::vector<std::string> lines_;
   SeriesRow last_;
 };

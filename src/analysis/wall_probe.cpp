@@ -2,13 +2,16 @@
 
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "io/atomic_file.h"
 
 namespace debrisbox {
 
-WallProbe::WallProbe(const Scene& scene, const Simulation& sim, std::size_t wall, Vec2d push)
-    : name_(scene.walls[wall].name) {
+WallProbe::WallProbe(const Scene& scene, const Simulation& sim, std::size_t wall, Vec2d push,
+                     std::filesystem::path dir, std::string provenance)
+    : dir_(std::move(dir)), name_(scene.walls[wall].name) {
+  head_ = "# " + provenance + ", wall " + name_ + "\n";
   const std::vector<WallSegment>& segs = sim.segments();
   for (std::size_t k = 0; k < segs.size(); ++k) {
     if (static_cast<std::size_t>(segs[k].wall) != wall) continue;
@@ -34,6 +37,13 @@ WallProbe::WallProbe(const Scene& scene, const Simulation& sim, std::size_t wall
                 "moment_peak_Nm_per_m\n";
   runup_csv_ = "time_s,band_count,max_runup_m,mean_along_wall_velocity_m_per_s\n";
   elements_csv_ = "time_s,element,x_m,y_m,fx_mean_N_per_m,fy_mean_N_per_m,normal_mean_N_per_m\n";
+  if (scene.analysis) estimate_ = std::make_unique<WallLoadEstimate>(scene, base_, normal_);
+}
+
+void WallProbe::on_row(const Simulation& sim) {
+  row(sim.time());
+  observe_runup(sim.state(), sim.time());
+  if (estimate_ && summary_.impact_time >= 0.0) estimate_->observe(sim);
 }
 
 void WallProbe::accumulate(const Simulation& sim) {
@@ -133,11 +143,72 @@ WallProbeSummary WallProbe::summary() const {
   return s;
 }
 
-void WallProbe::write(const std::string& dir, const std::string& provenance) const {
-  const std::string head = "# " + provenance + ", wall " + name_ + "\n";
-  write_file_atomically(dir + "/wall_" + name_ + ".csv", head + totals_csv_);
-  write_file_atomically(dir + "/wall_" + name_ + "_elements.csv", head + elements_csv_);
-  write_file_atomically(dir + "/wall_" + name_ + "_runup.csv", head + runup_csv_);
+void WallProbe::write_files(const Simulation&, Stage) {
+  write_file_atomically(dir_ / ("wall_" + name_ + ".csv"), head_ + totals_csv_);
+  write_file_atomically(dir_ / ("wall_" + name_ + "_elements.csv"), head_ + elements_csv_);
+  write_file_atomically(dir_ / ("wall_" + name_ + "_runup.csv"), head_ + runup_csv_);
+}
+
+void WallProbe::summarise(const Simulation&, nlohmann::json& out, nlohmann::json&) const {
+  const WallProbeSummary w = summary();
+  out["walls"][w.wall] = {{"impact_time", w.impact_time},
+                          {"peak_normal_force_N_per_m", w.peak_normal_force},
+                          {"peak_time", w.peak_time},
+                          {"peak_moment_Nm_per_m", w.peak_moment},
+                          {"mean_normal_force_after_impact_N_per_m", w.mean_normal_force_after_impact},
+                          {"mean_moment_after_impact_Nm_per_m", w.mean_moment_after_impact},
+                          {"max_runup_m", w.max_runup},
+                          {"max_runup_time", w.max_runup_time},
+                          {"max_rising_speed_m_per_s", w.max_rising_speed},
+                          {"max_falling_speed_m_per_s", w.max_falling_speed},
+                          {"ran_up_and_fell_back", w.ran_up_and_fell_back}};
+  if (estimate_ && !estimate_->estimate().is_null()) {
+    out["analysis"]["wall_design_estimates"][name_] = estimate_->estimate();
+  }
+}
+
+void WallProbe::save(BinaryWriter& out) const {
+  out.vec(sum_fx_);
+  out.vec(sum_fy_);
+  for (double v : {sum_normal_, sum_moment_, max_normal_, max_moment_, total_normal_after_, total_moment_after_}) {
+    out.f64(v);
+  }
+  out.u64(static_cast<std::uint64_t>(steps_));
+  out.u64(static_cast<std::uint64_t>(steps_after_impact_));
+  const WallProbeSummary& s = summary_;
+  for (double v : {s.impact_time, s.peak_normal_force, s.peak_time, s.peak_moment, s.max_runup, s.max_runup_time,
+                   s.max_rising_speed, s.max_falling_speed}) {
+    out.f64(v);
+  }
+  out.u8(s.ran_up_and_fell_back ? 1 : 0);
+  for (const std::string* csv : {&totals_csv_, &elements_csv_, &runup_csv_}) out.str(*csv);
+  out.u8(estimate_ ? 1 : 0);
+  if (estimate_) estimate_->save(out);
+}
+
+void WallProbe::restore(BinaryReader& in) {
+  std::vector<double> fx = in.vec<double>(), fy = in.vec<double>();
+  if (fx.size() != segments_.size() || fy.size() != segments_.size()) {
+    throw std::runtime_error("wall " + name_ + ": " + std::to_string(fx.size()) + " elements in the checkpoint, " +
+                             std::to_string(segments_.size()) + " in the scene");
+  }
+  sum_fx_ = std::move(fx);
+  sum_fy_ = std::move(fy);
+  for (double* v : {&sum_normal_, &sum_moment_, &max_normal_, &max_moment_, &total_normal_after_, &total_moment_after_}) {
+    *v = in.f64();
+  }
+  steps_ = static_cast<std::int64_t>(in.u64());
+  steps_after_impact_ = static_cast<std::int64_t>(in.u64());
+  WallProbeSummary& s = summary_;
+  for (double* v : {&s.impact_time, &s.peak_normal_force, &s.peak_time, &s.peak_moment, &s.max_runup,
+                    &s.max_runup_time, &s.max_rising_speed, &s.max_falling_speed}) {
+    *v = in.f64();
+  }
+  s.ran_up_and_fell_back = in.u8() != 0;
+  for (std::string* csv : {&totals_csv_, &elements_csv_, &runup_csv_}) *csv = in.str();
+  const bool has_estimate = in.u8() != 0;
+  if (has_estimate != static_cast<bool>(estimate_)) throw std::runtime_error("wall " + name_ + ": design estimate mismatch");
+  if (estimate_) estimate_->restore(in);
 }
 
 }  // namespace debrisbox

@@ -6,9 +6,13 @@
 // the largest per-step value within it.
 #pragma once
 
+#include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "analysis/observer.h"
+#include "analysis/wall_load_estimate.h"
 #include "scene/scene.h"
 #include "sim/simulation.h"
 
@@ -30,21 +34,34 @@ struct WallProbeSummary {
   bool ran_up_and_fell_back = false;  // rose above a third of the wall and then fell back down it
 };
 
-class WallProbe {
+class WallProbe : public Observer {
  public:
   // `wall` indexes scene.walls; `push_direction` orients the wall's normal (the flow pushes along it).
-  WallProbe(const Scene& scene, const Simulation& sim, std::size_t wall, Vec2d push_direction);
+  // Files go to `dir` (wall_<name>.csv, wall_<name>_elements.csv, wall_<name>_runup.csv). With the scene's
+  // analysis block, the probe also keeps the hydrodynamic design estimate (wall_load_estimate.h).
+  WallProbe(const Scene& scene, const Simulation& sim, std::size_t wall, Vec2d push_direction,
+            std::filesystem::path dir, std::string provenance);
 
   void accumulate(const Simulation& sim);  // every step
   void row(double time);                   // at each output time: closes the interval
   void observe_runup(const ParticleState& state, double time);  // at each output time
-  void write(const std::string& dir, const std::string& provenance) const;
   WallProbeSummary summary() const;
-  const std::string& name() const { return name_; }
+  const std::string& wall_name() const { return name_; }
   Vec2d normal() const { return normal_; }
   Vec2d base() const { return base_; }
 
+  std::string name() const override { return "wall:" + name_; }
+  bool every_step() const override { return true; }
+  void on_step(const Simulation& sim) override { accumulate(sim); }
+  void on_row(const Simulation& sim) override;
+  void write_files(const Simulation& sim, Stage stage) override;
+  void summarise(const Simulation& sim, nlohmann::json& summary, nlohmann::json& process) const override;
+  void save(BinaryWriter& out) const override;
+  void restore(BinaryReader& in) override;
+
  private:
+  std::filesystem::path dir_;
+  std::string head_;
   std::string name_;
   std::vector<std::size_t> segments_;  // simulation segment indices of this wall
   std::vector<double> mid_x_, mid_y_;
@@ -60,6 +77,7 @@ class WallProbe {
   double total_normal_after_ = 0.0, total_moment_after_ = 0.0;
   WallProbeSummary summary_;
   std::string totals_csv_, elements_csv_, runup_csv_;
+  std::unique_ptr<WallLoadEstimate> estimate_;  // with the analysis block only
 };
 
 }  // namespace debrisbox

@@ -1,7 +1,7 @@
 #include "app/run_scene.h"
 
-#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -12,14 +12,16 @@
 #include "analysis/series.h"
 #include "analysis/wall_probe.h"
 #include "app/frame_output.h"
+#include "app/interrupt.h"
+#include "app/output_folder.h"
 #include "app/progress.h"
+#include "app/resume.h"
+#include "app/run_loop.h"
 #include "app/scene_plan.h"
 #include "io/atomic_file.h"
 #include "io/checkpoint.h"
 #include "plots/plot_figures.h"
 #include "scene/scene_error.h"
-#include "sim/simulation.h"
-#include "sim/watchdog.h"
 #include "version.h"
 
 namespace debrisbox {
@@ -35,15 +37,25 @@ struct RunRequest {
   fs::path out_dir;
   fs::path cache_dir;
   double end = 0.0;                   // s
-  std::optional<Checkpoint> resume;   // continue this scene from here
+  std::optional<ResumeChoice> resume; // continue this scene from here
   fs::path final_copy;                // also write the final state here (a prerequisite's cache entry)
   bool quiet = false;
   bool top = true;                    // the scene asked for (not a prerequisite)
   bool render = true;                 // frames, video and plots
+  double checkpoint_every = 60.0;     // s of wall time: the scene asked for's, for its prerequisites too
+
+  const Scene& scene() const { return plan->chain[index]; }
+  const std::string& hash() const { return plan->hashes[index]; }
 };
 
-struct RunOutcome {
-  int status = kExitDone;
+// The state a run starts from.
+struct StartState {
+  ParticleState particles;
+  double time_origin = 0.0;
+  std::int64_t steps = 0;
+  std::int64_t removed = 0;
+  std::vector<PairHistory> pairs;
+  std::vector<WallHistory> walls;
 };
 
 std::string num(double v, const char* f = "%.6g") {
@@ -51,8 +63,6 @@ std::string num(double v, const char* f = "%.6g") {
   std::snprintf(b, sizeof b, f, v);
   return b;
 }
-
-std::string checkpoint_name(double t) { return "t" + num(t) + ".ckpt"; }
 
 // Default domain: the box of the walls and the root's initial particles, widened on every side by half
 // its larger side (at least 10 m), so that a particle leaving it has clearly left the scene.
@@ -73,40 +83,45 @@ Domain scene_domain(const Scene& scene, const ParticleState& root) {
   return Domain{{lx - margin, ly - margin}, {hx + margin, hy + margin}};
 }
 
-std::string provenance(const ScenePlan& plan, std::size_t index) {
-  const Scene& s = plan.chain[index];
-  return std::string("debrisbox ") + kVersion + ", scene " + s.name + " (" + s.file + ", hash " +
-         plan.hashes[index] + ")";
+std::string provenance(const RunRequest& req) {
+  const Scene& s = req.scene();
+  return std::string("debrisbox ") + kVersion + ", scene " + s.name + " (" + s.file + ", hash " + req.hash() + ")";
 }
 
 fs::path prerequisite_checkpoint_file(const ScenePlan& plan, std::size_t index, const fs::path& cache_dir) {
   const Scene& scene = plan.chain[index];
   const Scene& prereq = plan.chain[index - 1];
-  const std::string when = scene.start->at_end ? std::string("end.ckpt") : checkpoint_name(scene.start->at);
+  const std::string when = scene.start->at_end ? std::string("end.ckpt") : checkpoint_file_name(scene.start->at);
   return cache_dir / (prereq.name + "-" + plan.hashes[index - 1] + "-" + when);
 }
 
-RunOutcome run_one(const RunRequest& req);
+// A prerequisite's cached state, when the cache holds a sound one.
+std::optional<Checkpoint> cached_state(const fs::path& file, const std::string& hash) {
+  std::error_code ec;
+  if (!fs::exists(file, ec)) return std::nullopt;
+  try {
+    Checkpoint c = read_checkpoint(file);
+    if (c.scene_hash == hash) return c;
+  } catch (const std::exception& e) {
+    std::cerr << "ignoring a damaged cache file: " << e.what() << "\n";
+  }
+  return std::nullopt;
+}
+
+int run_one(const RunRequest& req);
 
 // The state a chained scene starts from: the prerequisite's checkpoint at start.at, cached by content.
 std::optional<Checkpoint> prerequisite_state(const RunRequest& req, int& status) {
   const ScenePlan& plan = *req.plan;
-  const Scene& scene = plan.chain[req.index];
+  const Scene& scene = req.scene();
   const Scene& prereq = plan.chain[req.index - 1];
   const fs::path file = prerequisite_checkpoint_file(plan, req.index, req.cache_dir);
-  if (fs::exists(file)) {
-    try {
-      Checkpoint c = read_checkpoint(file);
-      if (c.scene_hash == plan.hashes[req.index - 1]) {
-        if (!req.quiet) {
-          std::cerr << "reusing the cached state of " << prereq.name << " at t = " << num(c.time()) << " s ("
-                    << file.string() << ")\n";
-        }
-        return c;
-      }
-    } catch (const std::exception& e) {
-      std::cerr << "ignoring a damaged cache file: " << e.what() << "\n";
+  if (std::optional<Checkpoint> c = cached_state(file, plan.hashes[req.index - 1])) {
+    if (!req.quiet) {
+      std::cerr << "reusing the cached state of " << prereq.name << " at t = " << num(c->time()) << " s ("
+                << file.string() << ")\n";
     }
+    return c;
   }
   if (!req.quiet) {
     std::cerr << "running the prerequisite " << prereq.file << " to "
@@ -121,12 +136,84 @@ std::optional<Checkpoint> prerequisite_state(const RunRequest& req, int& status)
   pre.final_copy = file;
   pre.quiet = req.quiet;
   pre.top = false;
-  const RunOutcome out = run_one(pre);
-  if (out.status != kExitDone) {
-    status = out.status;
-    return std::nullopt;
-  }
+  pre.checkpoint_every = req.checkpoint_every;
+  status = run_one(pre);
+  if (status != kExitDone) return std::nullopt;
   return read_checkpoint(file);
+}
+
+StartState from_checkpoint(const Checkpoint& c, const Scene& scene) {
+  StartState s;
+  s.particles = checkpoint_state(c, scene.density);
+  s.time_origin = c.time_origin;
+  s.steps = c.steps;
+  s.removed = c.removed;
+  s.pairs = c.pairs;
+  s.walls = c.walls;
+  return s;
+}
+
+// Resumed: the checkpoint. A chained scene: its prerequisite's state, with this scene's clock and without
+// the wall histories (they belong to the prerequisite's geometry). The root: its own particles.
+std::optional<StartState> start_state(const RunRequest& req, int& status) {
+  if (req.resume) return from_checkpoint(req.resume->checkpoint, req.scene());
+  if (req.index == 0) {
+    StartState s;
+    s.particles = req.plan->root_state;
+    return s;
+  }
+  std::optional<Checkpoint> c = prerequisite_state(req, status);
+  if (!c) return std::nullopt;
+  StartState s = from_checkpoint(*c, req.scene());
+  const Scene& scene = req.scene();
+  s.time_origin = scene.start->clock ? *scene.start->clock : c->time();
+  s.steps = 0;
+  s.walls.clear();
+  return s;
+}
+
+std::unique_ptr<Simulation> make_simulation(const Scene& scene, StartState start) {
+  const std::vector<WallSegment> segments = build_wall_segments(scene.walls);
+  std::vector<std::uint8_t> record(segments.size(), 0);
+  for (std::size_t k = 0; k < segments.size(); ++k) {
+    record[k] = scene.walls[static_cast<std::size_t>(segments[k].wall)].record_forces ? 1 : 0;
+  }
+  auto sim = std::make_unique<Simulation>(ModelTerms::from_scene(scene), segments, record, std::move(start.particles),
+                                          start.time_origin, start.steps);
+  sim->restore_history(start.pairs, start.walls);
+  sim->restore_removed(start.removed);
+  return sim;
+}
+
+// Segregation is measured from the assembly at its release: the state the chain's first continued scene
+// started from (for a scene that starts nothing, its own start). A resumed run restores it instead.
+ParticleState segregation_reference(const RunRequest& req, const Simulation& sim) {
+  if (req.resume) return {};
+  if (req.index == 0) return sim.state();
+  return checkpoint_state(read_checkpoint(prerequisite_checkpoint_file(*req.plan, 1, req.cache_dir)),
+                          req.scene().density);
+}
+
+// The observers of a run, in the order the loop calls them.
+void add_observers(RunLoop& loop, const RunRequest& req, const Simulation& sim) {
+  const Scene& scene = req.scene();
+  const std::string prov = provenance(req);
+  const Vec2d push = scene.analysis ? scene.analysis->flow_direction : scene.output.front_direction;
+  for (std::size_t w = 0; w < scene.walls.size(); ++w) {
+    if (scene.walls[w].record_forces) loop.add(std::make_unique<WallProbe>(scene, sim, w, push, req.out_dir, prov));
+  }
+  if (scene.analysis) {
+    loop.add(std::make_unique<FlowAnalyses>(scene, segregation_reference(req, sim), req.out_dir, prov));
+  }
+  const fs::path series_file = scene.output.series ? req.out_dir / "series.csv" : fs::path();
+  loop.add(std::make_unique<Series>(series_file, prov, scene.output.front_direction));
+  // The renderer is only initialised when the scene asks for frames (and not for prerequisites).
+  if (req.top && req.render && scene.output.frames) {
+    const auto& gen = req.plan->chain.front().particles.generator;
+    loop.add(std::make_unique<FrameOutput>(scene, req.out_dir, push, gen ? gen->boulder_radius : 0.0, prov,
+                                           req.resume ? req.resume->run_dir : fs::path()));
+  }
+  loop.add(std::make_unique<Progress>(scene.name, sim, req.end, !req.quiet && stderr_is_terminal()));
 }
 
 nlohmann::json terms_json(const Scene& scene) {
@@ -139,282 +226,200 @@ nlohmann::json terms_json(const Scene& scene) {
   return t;
 }
 
-RunOutcome run_one(const RunRequest& req) {
+nlohmann::json watchdog_json(const RunResult& result, const fs::path& last_good) {
+  if (!result.trip) return {{"state", "ok"}};
+  const WatchdogTrip& t = *result.trip;
+  return {{"state", "tripped"}, {"reason", t.reason}, {"particle", t.particle}, {"x", t.x},
+          {"y", t.y},           {"time", t.time},     {"message", t.message},   {"last_good_checkpoint", last_good.string()}};
+}
+
+// What describes this process rather than the results: a resumed run differs here, and only here.
+nlohmann::json process_json(const RunRequest& req, const RunResult& result, const Simulation& sim) {
+  const double wall = result.wall_seconds;
+  const double simulated = static_cast<double>(result.steps) * sim.terms().dt;
+  nlohmann::json p = {{"wall_time_s", wall},
+                      {"steps", result.steps},
+                      {"particle_steps_per_s", wall > 0.0 ? result.particle_steps / wall : 0.0},
+                      {"real_time_factor", wall > 0.0 ? simulated / wall : 0.0}};
+  if (req.resume) p["resumed_from"] = {{"checkpoint", req.resume->file.string()}, {"time", req.resume->checkpoint.time()}};
+  return p;
+}
+
+nlohmann::json summary_json(const RunRequest& req, const Simulation& sim, const RunResult& result,
+                            const fs::path& last_good) {
+  const Scene& scene = req.scene();
   const ScenePlan& plan = *req.plan;
-  const Scene& scene = plan.chain[req.index];
-  const std::string hash = plan.hashes[req.index];
-  const ModelTerms terms = ModelTerms::from_scene(scene);
-  const std::vector<WallSegment> segments = build_wall_segments(scene.walls);
-  std::vector<std::uint8_t> record(segments.size(), 0);
-  for (std::size_t k = 0; k < segments.size(); ++k) {
-    record[k] = scene.walls[static_cast<std::size_t>(segments[k].wall)].record_forces ? 1 : 0;
-  }
-
-  // The starting state.
-  ParticleState state;
-  double time_origin = 0.0;
-  std::int64_t steps0 = 0;
-  std::int64_t removed0 = 0;
-  std::vector<PairHistory> pair_hist;
-  std::vector<WallHistory> wall_hist;
-  Series series;
-  std::optional<WatchdogMemory> watchdog_memory;
-  if (req.resume) {
-    const Checkpoint& c = *req.resume;
-    state = checkpoint_state(c, scene.density);
-    time_origin = c.time_origin;
-    steps0 = c.steps;
-    removed0 = c.removed;
-    pair_hist = c.pairs;
-    wall_hist = c.walls;
-    series.set_lines(c.series_lines);
-    watchdog_memory = c.watchdog;
-  } else if (req.index > 0) {
-    int status = kExitDone;
-    std::optional<Checkpoint> c = prerequisite_state(req, status);
-    if (!c) return {status};
-    state = checkpoint_state(*c, scene.density);
-    time_origin = scene.start->clock ? *scene.start->clock : c->time();
-    removed0 = c->removed;
-    pair_hist = c->pairs;  // wall histories belong to the prerequisite's geometry: dropped
-  } else {
-    state = plan.root_state;
-  }
-
-  Simulation sim(terms, segments, record, std::move(state), time_origin, steps0);
-  sim.restore_history(pair_hist, wall_hist);
-  const Domain domain = scene_domain(scene, plan.root_state);
-  Watchdog watchdog(scene.watchdog, plan.limits[req.index].critical);
-  if (watchdog_memory) watchdog.restore(*watchdog_memory);
-
-  const double dt = scene.time.dt;
-  const std::int64_t end_steps = std::llround((req.end - time_origin) / dt);
-  const std::int64_t out_every = std::max<std::int64_t>(1, std::llround(scene.time.output_interval / dt));
-  std::vector<std::pair<std::int64_t, fs::path>> checkpoint_at;
-  for (double t : scene.output.checkpoints) {
-    const std::int64_t k = std::llround((t - time_origin) / dt);
-    if (k > steps0 && k <= end_steps) checkpoint_at.emplace_back(k, req.out_dir / "checkpoints" / checkpoint_name(t));
-  }
-
-  const std::string prov = provenance(plan, req.index);
-  const Vec2d push = scene.analysis ? scene.analysis->flow_direction : scene.output.front_direction;
-  std::optional<FlowAnalyses> analyses;
-  if (scene.analysis) {
-    // Segregation is measured from the assembly at its release: the state the chain's first continued
-    // scene started from (for a scene that starts nothing, its own start).
-    ParticleState reference = sim.state();
-    if (req.index >= 1) {
-      reference = checkpoint_state(read_checkpoint(prerequisite_checkpoint_file(plan, 1, req.cache_dir)), scene.density);
-    }
-    analyses.emplace(scene, std::move(reference));
-  }
-  std::vector<WallProbe> probes;
-  for (std::size_t w = 0; w < scene.walls.size(); ++w) {
-    if (scene.walls[w].record_forces) probes.emplace_back(scene, sim, w, push);
-  }
-  // The renderer is only initialised when the scene asks for frames (and not for prerequisites).
-  std::unique_ptr<FrameOutput> frames;
-  if (req.top && req.render && scene.output.frames) {
-    const auto& gen = plan.chain.front().particles.generator;
-    frames = std::make_unique<FrameOutput>(scene, req.out_dir, push, gen ? gen->boulder_radius : 0.0, prov);
-  }
-  std::int64_t removed_total = removed0;
-  const auto write_series = [&] {
-    if (scene.output.series) write_file_atomically(req.out_dir / "series.csv", series.csv(prov));
-  };
-  const auto snapshot = [&] {
-    Checkpoint c = make_checkpoint(sim, scene.name, hash, watchdog.memory(), series.lines());
-    c.removed = removed_total;
-    return c;
-  };
-
-  const auto wall_start = std::chrono::steady_clock::now();
-  std::int64_t alive = sim.alive_count();
-  const auto fixed_count = static_cast<std::int64_t>(
-      std::count(sim.state().fixed.begin(), sim.state().fixed.end(), std::uint8_t{1}));
-  double particle_steps = 0.0;
-  Progress progress(scene.name, sim.time(), time_origin + static_cast<double>(end_steps) * dt,
-                    !req.quiet && stderr_is_terminal());
-
-  std::optional<WatchdogTrip> trip;
-  std::optional<Checkpoint> last_good;
-  bool stopped = false;  // the scene's /stop condition was met
-  const auto observe = [&](bool force_row) {
-    const std::int64_t k = sim.steps();
-    const bool row = force_row || k % out_every == 0 || k == end_steps;
-    if (row || watchdog.due(k)) {
-      const std::int64_t gone = sim.remove_outside(domain.min, domain.max);
-      if (gone > 0) {
-        removed_total += gone;
-        alive -= gone;
-        watchdog.rebase();
-      }
-      trip = watchdog.check(sim);
-      if (trip) return;
-    }
-    if (row) {
-      for (WallProbe& p : probes) {
-        p.row(sim.time());
-        p.observe_runup(sim.state(), sim.time());
-        if (analyses && p.summary().impact_time >= 0.0) analyses->estimate_wall_load(sim, p.name(), p.base(), p.normal());
-      }
-      if (analyses) analyses->row(sim);
-      series.add(measure_series_row(sim, scene.output.front_direction));
-      last_good = snapshot();
-      if (scene.stop && sim.time() >= scene.stop->after - 0.5 * dt) {
-        const double mobile = static_cast<double>(std::max<std::int64_t>(1, alive - fixed_count));
-        stopped = series.last().kinetic_energy / mobile < scene.stop->kinetic_energy_per_particle;
-      }
-    }
-    for (const auto& [step, path] : checkpoint_at) {
-      if (step == k) write_checkpoint(path, last_good && last_good->steps == k ? *last_good : snapshot());
-    }
-  };
-
-  fs::create_directories(req.out_dir);
-  if (!req.resume) observe(true);
-  if (frames) frames->maybe_capture(sim, sim.steps());
-  while (!trip && !stopped && sim.steps() < end_steps) {
-    sim.step();
-    for (WallProbe& p : probes) p.accumulate(sim);
-    if (frames) frames->maybe_capture(sim, sim.steps());
-    particle_steps += static_cast<double>(alive);
-    observe(false);
-    progress.update(sim.time(), sim.steps() - steps0, particle_steps);
-  }
-  progress.finish(sim.time(), sim.steps() - steps0, particle_steps);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  nlohmann::json frames_json;
-  if (frames) {
-    // Waiting for the worker to drain is part of the rendering cost, measured apart from the run's time.
-    const auto t0 = std::chrono::steady_clock::now();
-    try {
-      const FrameWorker::Stats st = frames->finish();
-      frames_json = {{"frames", st.frames},
-                     {"video", frames->video().string()},
-                     {"render_seconds", st.render_seconds},
-                     {"png_seconds", st.png_seconds},
-                     {"video_seconds", st.video_seconds},
-                     {"simulation_blocked_seconds", st.submit_wait_seconds},
-                     {"drain_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
-    } catch (const std::exception& e) {
-      std::cerr << "warning: frames or video failed: " << e.what() << "\n";
-      frames_json = {{"error", e.what()}};
-    }
-  }
-
-  write_series();
-  for (const WallProbe& p : probes) p.write(req.out_dir.string(), prov);
-  if (!trip) {
-    const Checkpoint final_state = snapshot();
-    write_checkpoint(req.out_dir / "checkpoints" / "final.ckpt", final_state);
-    if (!req.final_copy.empty()) write_checkpoint(req.final_copy, final_state);
-  }
-  if (trip && last_good) write_checkpoint(req.out_dir / "checkpoints" / "last_good.ckpt", *last_good);
-
-  const double simulated = sim.time() - (time_origin + static_cast<double>(steps0) * dt);
   nlohmann::json summary;
   summary["program"] = "debrisbox";
   summary["version"] = kVersion;
-  summary["scene"] = {{"name", scene.name}, {"file", scene.file}, {"hash", hash}};
+  summary["scene"] = {{"name", scene.name}, {"file", scene.file}, {"hash", req.hash()}};
   if (scene.start) summary["scene"]["start"] = {{"from", scene.start->from}, {"at", scene.start->at}};
-  summary["particles"] = {{"count", sim.state().size()}, {"alive", sim.alive_count()}, {"removed", removed_total},
-                          {"fixed", std::count(sim.state().fixed.begin(), sim.state().fixed.end(), 1)}};
-  summary["wall_segments"] = segments.size();
-  summary["time"] = {{"dt", dt},
-                     {"critical_dt", plan.limits[req.index].critical},
-                     {"dt_ratio", dt / plan.limits[req.index].critical},
-                     {"from", time_origin + static_cast<double>(steps0) * dt},
-                     {"to", sim.time()}};
-  summary["steps"] = sim.steps() - steps0;
-  summary["stopped_by"] = stopped ? "stop condition" : trip ? "watchdog" : "end time";
-  summary["wall_time_s"] = wall;
-  summary["particle_steps_per_s"] = wall > 0.0 ? particle_steps / wall : 0.0;
-  summary["real_time_factor"] = wall > 0.0 ? simulated / wall : 0.0;
+  const ParticleState& s = sim.state();
+  summary["particles"] = {{"count", s.size()}, {"alive", sim.alive_count()}, {"removed", sim.removed()},
+                          {"fixed", std::count(s.fixed.begin(), s.fixed.end(), 1)}};
+  summary["wall_segments"] = sim.segments().size();
+  const double critical = plan.limits[req.index].critical;
+  summary["time"] = {{"dt", scene.time.dt}, {"critical_dt", critical}, {"dt_ratio", scene.time.dt / critical},
+                     {"from", sim.time_origin()}, {"to", sim.time()}};
+  summary["steps"] = sim.steps();
+  summary["stopped_by"] = result.end == RunResult::End::stop_condition ? "stop condition"
+                          : result.trip                                ? "watchdog"
+                                                                       : "end time";
   summary["terms"] = terms_json(scene);
-  if (!frames_json.is_null()) summary["frames"] = frames_json;
-  if (trip) {
-    summary["watchdog"] = {{"state", "tripped"},
-                           {"reason", trip->reason},
-                           {"particle", trip->particle},
-                           {"x", trip->x},
-                           {"y", trip->y},
-                           {"time", trip->time},
-                           {"message", trip->message},
-                           {"last_good_checkpoint",
-                            last_good ? (req.out_dir / "checkpoints" / "last_good.ckpt").string() : ""}};
-  } else {
-    summary["watchdog"] = {{"state", "ok"}};
-  }
-  if (!series.lines().empty()) {
-    const SeriesRow& r = series.last();
-    summary["final"] = {{"kinetic_energy", r.kinetic_energy}, {"mean_speed", r.mean_speed},
-                        {"max_speed", r.max_speed},        {"front", r.front},
-                        {"contacts", r.contacts},          {"max_overlap_ratio", r.max_overlap_ratio}};
-  }
-  if (analyses) analyses->write(sim, req.out_dir.string(), prov, summary);
-  for (const WallProbe& p : probes) {
-    const WallProbeSummary w = p.summary();
-    summary["walls"][w.wall] = {{"impact_time", w.impact_time},
-                                {"peak_normal_force_N_per_m", w.peak_normal_force},
-                                {"peak_time", w.peak_time},
-                                {"peak_moment_Nm_per_m", w.peak_moment},
-                                {"mean_normal_force_after_impact_N_per_m", w.mean_normal_force_after_impact},
-                                {"mean_moment_after_impact_Nm_per_m", w.mean_moment_after_impact},
-                                {"max_runup_m", w.max_runup},
-                                {"max_runup_time", w.max_runup_time},
-                                {"max_rising_speed_m_per_s", w.max_rising_speed},
-                                {"max_falling_speed_m_per_s", w.max_falling_speed},
-                                {"ran_up_and_fell_back", w.ran_up_and_fell_back}};
-  }
+  summary["watchdog"] = watchdog_json(result, last_good);
   summary["settings"] = nlohmann::json::parse(scene.canonical_json);
-  write_file_atomically(req.out_dir / "summary.json", summary.dump(2) + "\n");
-  if (req.top && req.render && !trip) {
-    // The paper's figures from the CSVs just written (gnuplot); a missing gnuplot costs the plots, not the run.
-    try {
-      const std::vector<PlotResult> plots = plot_run(req.out_dir.string());
-      if (!req.quiet && !plots.empty()) {
-        std::cerr << plots.size() << " plots in " << (req.out_dir / "plots").string() << "\n";
-      }
-    } catch (const std::exception& e) {
-      std::cerr << "warning: no plots: " << e.what() << "\n";
-    }
-  }
+  return summary;
+}
 
-  if (trip) {
-    std::cerr << scene.file << ": " << trip->message << "\n";
-    if (last_good) {
-      std::cerr << "last good state (t = " << num(last_good->time()) << " s): "
-                << (req.out_dir / "checkpoints" / "last_good.ckpt").string() << "\n";
-    }
-    return {kExitWatchdog};
+void print_result(const RunRequest& req, const Simulation& sim, const RunResult& result, const nlohmann::json& summary) {
+  const double wall = result.wall_seconds;
+  const double simulated = static_cast<double>(result.steps) * sim.terms().dt;
+  std::printf("%s: %lld steps to t = %s s, %zu particles (%lld removed), %.2f s wall, %.3g M particle-steps/s, "
+              "%.3g x real time -> %s\n",
+              req.scene().name.c_str(), static_cast<long long>(result.steps), num(sim.time()).c_str(),
+              sim.state().size(), static_cast<long long>(sim.removed()), wall,
+              wall > 0 ? result.particle_steps / wall / 1e6 : 0.0, wall > 0 ? simulated / wall : 0.0,
+              req.out_dir.string().c_str());
+  if (summary.contains("analysis") && summary["analysis"].contains("deposit")) {
+    const nlohmann::json& d = summary["analysis"]["deposit"];
+    std::printf("deposit at t = %s s: length %.1f m, max thickness %.1f m (paper at 18 s: %.1f m, %.1f m)%s\n",
+                num(d["time"].get<double>()).c_str(), d["length_m"].get<double>(), d["max_thickness_m"].get<double>(),
+                d["paper_length_m"].get<double>(), d["paper_max_thickness_m"].get<double>(),
+                d["settled"].get<bool>() ? "" : "; the head is still moving");
   }
-  if (req.top && !req.quiet) {
-    std::printf("%s: %lld steps to t = %s s, %zu particles (%lld removed), %.2f s wall, %.3g M particle-steps/s, "
-                "%.3g x real time -> %s\n",
-                scene.name.c_str(), static_cast<long long>(sim.steps() - steps0), num(sim.time()).c_str(),
-                sim.state().size(), static_cast<long long>(removed_total), wall,
-                wall > 0 ? particle_steps / wall / 1e6 : 0.0, wall > 0 ? simulated / wall : 0.0,
-                req.out_dir.string().c_str());
-    if (summary.contains("analysis") && summary["analysis"].contains("deposit")) {
-      const nlohmann::json& d = summary["analysis"]["deposit"];
-      std::printf("deposit at t = %s s: length %.1f m, max thickness %.1f m (paper at 18 s: %.1f m, %.1f m)%s\n",
-                  num(d["time"].get<double>()).c_str(), d["length_m"].get<double>(), d["max_thickness_m"].get<double>(),
-                  d["paper_length_m"].get<double>(), d["paper_max_thickness_m"].get<double>(),
-                  d["settled"].get<bool>() ? "" : "; the head is still moving");
+  const nlohmann::json walls = summary.contains("walls") ? summary.at("walls") : nlohmann::json::object();
+  for (auto it = walls.begin(); it != walls.end(); ++it) {
+    const nlohmann::json& w = it.value();
+    std::printf("wall %s: first impact at %s s, peak normal force %.3g N/m, mean after impact %.3g N/m, peak base "
+                "moment %.3g N m/m, run-up %.1f m\n",
+                it.key().c_str(), num(w["impact_time"].get<double>()).c_str(), w["peak_normal_force_N_per_m"].get<double>(),
+                w["mean_normal_force_after_impact_N_per_m"].get<double>(), w["peak_moment_Nm_per_m"].get<double>(),
+                w["max_runup_m"].get<double>());
+  }
+}
+
+// The paper's figures from the CSVs just written (gnuplot); a missing gnuplot costs the plots, not the run.
+void make_plots(const RunRequest& req) {
+  try {
+    const std::vector<PlotResult> plots = plot_run(req.out_dir.string());
+    if (!req.quiet && !plots.empty()) std::cerr << plots.size() << " plots in " << (req.out_dir / "plots").string() << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "warning: no plots: " << e.what() << "\n";
+  }
+}
+
+// A run stopped by SIGINT/SIGTERM: its rolling checkpoint says where to continue.
+int report_interrupted(const RunRequest& req, const RunLoop& loop, const RunResult& result, const Simulation& sim) {
+  const fs::path ckpt = CheckpointPolicy::rolling_file(loop.checkpoints().dir());
+  std::cerr << req.scene().file << ": interrupted by " << (result.signal == SIGINT ? "SIGINT" : "SIGTERM")
+            << " at t = " << num(sim.time()) << " s; the outputs so far and the checkpoint " << ckpt.string()
+            << " are written; continue with: debrisbox " << req.scene().file << " --resume auto"
+            << (req.top ? " -o " + req.out_dir.string() : std::string()) << "\n";
+  return 128 + result.signal;
+}
+
+// The end of a run: final files, final checkpoint (or last_good on a trip), then summary.json, written last.
+int finish_run(const RunRequest& req, RunLoop& loop, const RunResult& result, const Simulation& sim) {
+  const fs::path checkpoints = loop.checkpoints().dir();
+  const fs::path last_good = result.trip && loop.last_good() ? checkpoints / "last_good.ckpt" : fs::path();
+  nlohmann::json summary = summary_json(req, sim, result, last_good);
+  nlohmann::json process = process_json(req, result, sim);
+  loop.finish(summary, process);
+  summary["process"] = process;
+  if (!result.trip) {
+    const Checkpoint final_state = loop.capture();
+    write_checkpoint(checkpoints / "final.ckpt", final_state);
+    if (!req.final_copy.empty()) write_checkpoint(req.final_copy, final_state);
+    std::error_code ec;
+    fs::remove(CheckpointPolicy::rolling_file(checkpoints), ec);  // superseded by final.ckpt
+  } else if (loop.last_good()) {
+    write_checkpoint(last_good, *loop.last_good());
+  }
+  write_file_atomically(req.out_dir / "summary.json", summary.dump(2) + "\n");
+  if (req.top && req.render && !result.trip) make_plots(req);
+  if (result.trip) {
+    std::cerr << req.scene().file << ": " << result.trip->message << "\n";
+    if (loop.last_good()) {
+      std::cerr << "last good state (t = " << num(loop.last_good()->time()) << " s): " << last_good.string() << "\n";
     }
-    const nlohmann::json walls = summary.contains("walls") ? summary.at("walls") : nlohmann::json::object();
-    for (auto it = walls.begin(); it != walls.end(); ++it) {
-      const std::string name = it.key();
-      const nlohmann::json& w = it.value();
-      std::printf("wall %s: first impact at %s s, peak normal force %.3g N/m, mean after impact %.3g N/m, peak base "
-                  "moment %.3g N m/m, run-up %.1f m\n",
-                  name.c_str(), num(w["impact_time"].get<double>()).c_str(), w["peak_normal_force_N_per_m"].get<double>(),
-                  w["mean_normal_force_after_impact_N_per_m"].get<double>(), w["peak_moment_Nm_per_m"].get<double>(),
-                  w["max_runup_m"].get<double>());
+    return kExitWatchdog;
+  }
+  if (req.top && !req.quiet) print_result(req, sim, result, summary);
+  return kExitDone;
+}
+
+// A run resumed into another folder than its checkpoint's takes along the scheduled checkpoints before the
+// resume point (it cannot write them again), so that the folder holds what the uninterrupted run's does.
+void copy_earlier_checkpoints(const RunRequest& req) {
+  std::error_code ec;
+  if (!req.resume || fs::equivalent(req.resume->run_dir, req.out_dir, ec)) return;
+  const Checkpoint& c = req.resume->checkpoint;
+  for (double t : req.scene().output.checkpoints) {
+    if (std::llround((t - c.time_origin) / c.dt) > c.steps) continue;
+    const fs::path name = fs::path("checkpoints") / checkpoint_file_name(t);
+    if (!fs::exists(req.resume->run_dir / name, ec)) continue;
+    write_file_atomically(req.out_dir / name, read_file(req.resume->run_dir / name));
+  }
+}
+
+void report_leftovers(const std::vector<std::string>& removed, const fs::path& dir, bool quiet) {
+  if (removed.empty() || quiet) return;
+  std::cerr << "removed what an interrupted run left in " << dir.string() << ":";
+  for (const std::string& f : removed) std::cerr << " " << f;
+  std::cerr << "\n";
+}
+
+int run_one(const RunRequest& request) {
+  RunRequest req = request;
+  OutputFolder folder(req.out_dir, !req.top, req.quiet);
+  if (!req.top) {
+    // Another process may have made this prerequisite while we waited for its folder; or a killed run of it
+    // left a checkpoint to continue from.
+    if (cached_state(req.final_copy, req.hash())) return kExitDone;
+    if (std::optional<ResumeChoice> c = newest_checkpoint(req.out_dir, req.hash(), req.end)) {
+      if (!req.quiet) std::cerr << "continuing it from " << c->file.string() << " (t = " << num(c->checkpoint.time()) << " s)\n";
+      req.resume = std::move(c);
     }
   }
-  return {kExitDone};
+  report_leftovers(folder.clear_leftovers(!req.resume), req.out_dir, req.quiet);
+  copy_earlier_checkpoints(req);
+  int status = kExitDone;
+  std::optional<StartState> start = start_state(req, status);
+  if (!start) return status;
+  const Scene& scene = req.scene();
+  std::unique_ptr<Simulation> sim = make_simulation(scene, std::move(*start));
+  const std::int64_t end_steps = std::llround((req.end - sim->time_origin()) / scene.time.dt);
+  RunLoop loop(*sim, scene, req.hash(), scene_domain(scene, req.plan->root_state), req.plan->limits[req.index].critical,
+               end_steps, req.out_dir, req.checkpoint_every);
+  add_observers(loop, req, *sim);
+  if (req.resume) loop.restore(req.resume->checkpoint, req.resume->file.string());
+  const RunResult result = loop.run(!req.resume);
+  if (result.end == RunResult::End::interrupted) return report_interrupted(req, loop, result, *sim);
+  return finish_run(req, loop, result, *sim);
+}
+
+// The run's request from the command line; SceneError for bad options.
+RunRequest top_request(const RunOptions& options, const ScenePlan& plan) {
+  const Scene& scene = plan.scene();
+  RunRequest req;
+  req.plan = &plan;
+  req.index = plan.chain.size() - 1;
+  req.out_dir = options.output_dir.empty() ? fs::path("out") / scene.name : fs::path(options.output_dir);
+  req.cache_dir = options.cache_dir.empty() ? fs::path("out") / ".cache" : fs::path(options.cache_dir);
+  req.end = scene.time.end;
+  req.quiet = options.quiet;
+  req.render = !options.no_render;
+  req.checkpoint_every = scene.output.checkpoint_every;
+  const double start = scene.start ? scene.start->at : 0.0;
+  if (options.until) {
+    if (!(*options.until > start)) {
+      throw SceneError(options.scene_file, "--until", "a time after the start (" + num(start) + " s)",
+                       num(*options.until) + " s");
+    }
+    req.end = *options.until;
+  }
+  if (!options.resume.empty()) req.resume = choose_resume(options.resume, req.out_dir, plan.hash(), req.end, req.quiet);
+  return req;
 }
 
 }  // namespace
@@ -424,46 +429,27 @@ int run_command(const RunOptions& options) {
   RunRequest req;
   try {
     plan = plan_scene(options.scene_file, options.overrides);
-    const Scene& scene = plan.scene();
-    req.plan = &plan;
-    req.index = plan.chain.size() - 1;
-    req.out_dir = options.output_dir.empty() ? fs::path("out") / scene.name : fs::path(options.output_dir);
-    req.cache_dir = options.cache_dir.empty() ? fs::path("out") / ".cache" : fs::path(options.cache_dir);
-    req.end = scene.time.end;
-    req.quiet = options.quiet;
-    req.render = !options.no_render;
-    const double start = scene.start ? scene.start->at : 0.0;
-    if (options.until) {
-      if (!(*options.until > start)) {
-        throw SceneError(options.scene_file, "--until", "a time after the start (" + num(start) + " s)",
-                         num(*options.until) + " s");
-      }
-      req.end = *options.until;
-    }
-    if (!options.resume.empty()) {
-      Checkpoint c;
-      try {
-        c = read_checkpoint(options.resume);
-      } catch (const std::exception& e) {
-        throw SceneError(options.resume, "--resume", "a readable debrisbox checkpoint", e.what());
-      }
-      if (c.scene_hash != plan.hash()) {
-        throw SceneError(options.resume, "--resume",
-                         "a checkpoint of this scene (hash " + plan.hash() + ", program " + kVersion + ")",
-                         "a checkpoint of scene " + c.scene_name + " (hash " + c.scene_hash + ", program " +
-                             c.program_version + ")");
-      }
-      if (!(req.end > c.time())) {
-        throw SceneError(options.resume, "--resume", "a checkpoint before the end time " + num(req.end) + " s",
-                         "t = " + num(c.time()) + " s");
-      }
-      req.resume = std::move(c);
-    }
+    req = top_request(options, plan);
   } catch (const SceneError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitBadInput;
   }
-  return run_one(req).status;
+  const InterruptGuard interrupts;
+  try {
+    return run_one(req);
+  } catch (const SceneError&) {
+    throw;
+  } catch (const std::exception& e) {
+    // E.g. a full disk: every file written before is complete (writes are atomic), and so is the newest
+    // checkpoint, from which the run can go on once the cause is removed.
+    std::cerr << "error: " << e.what() << "\n";
+    if (const auto c = newest_checkpoint(req.out_dir, plan.hash(), req.end)) {
+      std::cerr << "the outputs written before are complete; once that is fixed, continue from " << c->file.string()
+                << " (t = " << num(c->checkpoint.time()) << " s) with: debrisbox " << options.scene_file
+                << " --resume auto" << (options.output_dir.empty() ? "" : " -o " + options.output_dir) << "\n";
+    }
+    return kExitFailure;
+  }
 }
 
 }  // namespace debrisbox

@@ -1,5 +1,5 @@
 // `debrisbox SCENE.json`: plan the chain, obtain the starting state (fresh, resumed, or a prerequisite's
-// cached checkpoint), run to the end with the observers, and write series, checkpoints and summary.
+// cached checkpoint), run to the end with the observers, and write the outputs and the summary.
 #pragma once
 
 #include <optional>
@@ -10,7 +10,8 @@
 
 namespace debrisbox {
 
-enum ExitStatus : int { kExitDone = 0, kExitBadInput = 2, kExitWatchdog = 3 };
+enum ExitStatus : int { kExitDone = 0, kExitFailure = 1, kExitBadInput = 2, kExitWatchdog = 3 };
+// A run stopped by SIGINT or SIGTERM exits with 128 + the signal (130, 143), after its rolling checkpoint.
 
 struct RunOptions {
   std::string scene_file;
@@ -18,7 +19,7 @@ struct RunOptions {
   std::string output_dir;        // empty: out/<scene name>
   std::string cache_dir;         // empty: out/.cache
   std::optional<double> until;   // stop at this simulated time instead of /time/end
-  std::string resume;            // checkpoint of this same scene to continue from
+  std::string resume;            // a checkpoint of this scene, a run folder, or "auto" (app/resume.h)
   bool quiet = false;
   bool no_render = false;        // no frames, video or plots
 };

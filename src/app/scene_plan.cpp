@@ -82,7 +82,7 @@ ScenePlan plan_scene(const std::string& file, const std::vector<Override>& overr
   std::string previous;
   for (std::size_t k = 0; k < plan.chain.size(); ++k) {
     const Scene& s = plan.chain[k];
-    std::string key = std::string(kVersion) + "\n" + s.canonical_json + "\n" + previous;
+    std::string key = std::string(kVersion) + "\n" + s.identity_json + "\n" + previous;
     previous = hex16(fnv1a64(key));
     plan.hashes.push_back(previous);
   }

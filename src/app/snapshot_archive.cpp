@@ -15,6 +15,12 @@ constexpr std::uint8_t kFrameRecord = 1, kEndRecord = 0;
 SnapshotArchiveWriter::SnapshotArchiveWriter(std::filesystem::path path, std::string provenance)
     : file_(std::move(path)), provenance_(std::move(provenance)) {}
 
+SnapshotArchiveWriter::SnapshotArchiveWriter(std::filesystem::path path, std::string provenance,
+                                             const SnapshotArchivePoint& point,
+                                             const std::vector<std::filesystem::path>& sources)
+    : file_(std::move(path), point.file, sources), provenance_(std::move(provenance)), point_(point) {}
+
+// The header goes with the first frame (it holds the walls, which the first frame brings).
 void SnapshotArchiveWriter::header(const std::vector<FrameSegment>& walls) {
   record_.str(kMagic);
   record_.str(provenance_);
@@ -22,17 +28,16 @@ void SnapshotArchiveWriter::header(const std::vector<FrameSegment>& walls) {
   for (const FrameSegment& g : walls) {
     for (double v : {g.ax, g.ay, g.bx, g.by}) record_.f64(v);
   }
-  walls_ = walls;
-  header_written_ = true;
+  point_.walls = walls.size();
 }
 
 void SnapshotArchiveWriter::append(const FrameSnapshot& s) {
   record_.clear();
-  if (!header_written_) header(s.segments);
-  if (s.segments.size() != walls_.size()) {
+  if (point_.frames == 0) header(s.segments);
+  if (s.segments.size() != point_.walls) {
     throw std::runtime_error(file_.path().string() + ": frame at t = " + std::to_string(s.time) + " has " +
                              std::to_string(s.segments.size()) + " wall elements, the first had " +
-                             std::to_string(walls_.size()));
+                             std::to_string(point_.walls));
   }
   record_.u8(kFrameRecord);
   record_.f64(s.time);
@@ -52,23 +57,33 @@ void SnapshotArchiveWriter::append(const FrameSnapshot& s) {
     record_.f32(static_cast<float>(g.fy));
   }
   file_.write(record_.bytes());
-  ++frames_;
+  ++point_.frames;
+  point_.file = file_.point();
 }
 
-void SnapshotArchiveWriter::commit() {
+SnapshotArchivePoint SnapshotArchiveWriter::sync() {
+  file_.sync();
+  return point_;
+}
+
+SnapshotArchivePoint SnapshotArchiveWriter::commit() {
+  const SnapshotArchivePoint before_end = point_;
   record_.clear();
-  if (!header_written_) header({});
+  if (point_.frames == 0) header({});
   record_.u8(kEndRecord);
-  record_.u64(static_cast<std::uint64_t>(frames_));
+  record_.u64(static_cast<std::uint64_t>(point_.frames));
   file_.write(record_.bytes());
   file_.commit();
+  return before_end;
 }
 
 SnapshotArchiveReader::SnapshotArchiveReader(const std::filesystem::path& path)
     : path_(path), file_(path), in_(file_.bytes(), path.string()) {
   // A non-archive (or the older whole-run format) must fail here with a clear message, not as
-  // "truncated" somewhere: check the magic's length before reading it as a string.
-  const std::string magic = in_.remaining() >= 8 + std::char_traits<char>::length(kMagic) ? in_.str() : "";
+  // "truncated" somewhere: check that the first u64, a string's length, is the magic's before reading it.
+  const std::size_t magic_length = std::char_traits<char>::length(kMagic);
+  const bool fits = in_.remaining() >= 8 + magic_length && BinaryReader(file_.bytes(), path.string()).u64() == magic_length;
+  const std::string magic = fits ? in_.str() : "";
   if (magic != kMagic) {
     throw std::runtime_error(path.string() + ": not a snapshots file of this debrisbox (expected \"" + kMagic +
                              "\"" + (magic.empty() ? "" : ", found \"" + magic.substr(0, 40) + "\"") +
@@ -98,6 +113,10 @@ std::optional<FrameSnapshot> SnapshotArchiveReader::next() {
     if (count != static_cast<std::uint64_t>(frames_)) {
       throw std::runtime_error(path_.string() + ": the end record counts " + std::to_string(count) +
                                " frames, the file holds " + std::to_string(frames_));
+    }
+    if (!in_.at_end()) {
+      throw std::runtime_error(path_.string() + ": " + std::to_string(in_.remaining()) +
+                               " bytes after the end record (not written by debrisbox)");
     }
     done_ = true;
     return std::nullopt;

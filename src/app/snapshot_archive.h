@@ -1,6 +1,8 @@
 // snapshots.bin: every frame of a run as the renderer saw it, so that `debrisbox render` can draw the run
 // again with other views or colours without simulating. Written while the run goes, one frame at a time
-// (memory stays bounded however long the run), and committed atomically at its end.
+// (memory stays bounded however long the run), as `.snapshots.bin.partial` (io/partial_file.h), and given
+// its name at the end. A checkpoint records the point reached (frames, bytes, hash): a resumed run continues
+// the file from there.
 //
 // Format "debrisbox-frames-2", little-endian (io/binary_stream.h):
 //   str magic, str provenance (program version and scene),
@@ -17,32 +19,43 @@
 #include <string>
 #include <vector>
 
-#include "io/atomic_file.h"
 #include "io/binary_stream.h"
 #include "io/mapped_file.h"
+#include "io/partial_file.h"
 #include "render/snapshot.h"
 
 namespace debrisbox {
 
+// Where a snapshots file can be continued from.
+struct SnapshotArchivePoint {
+  std::int64_t frames = 0;
+  std::uint64_t walls = 0;  // wall elements (fixed by the first frame)
+  ResumePoint file;         // bytes written so far (no end record)
+};
+
 class SnapshotArchiveWriter {
  public:
   SnapshotArchiveWriter(std::filesystem::path path, std::string provenance);
+  // Continues at `point` from the first of `sources` (partial or finished snapshots files) that holds it;
+  // throws std::runtime_error saying what each held when none does.
+  SnapshotArchiveWriter(std::filesystem::path path, std::string provenance, const SnapshotArchivePoint& point,
+                        const std::vector<std::filesystem::path>& sources);
   // The first frame fixes the wall elements; a later frame with other elements is refused
   // (std::runtime_error). Not thread-safe: one thread appends.
   void append(const FrameSnapshot& frame);
-  // Writes the end record and moves the file into place.
-  void commit();
-  std::int64_t frames() const { return frames_; }
+  // What has been appended so far, made durable (for a checkpoint).
+  SnapshotArchivePoint sync();
+  // Writes the end record and moves the file into place; returns the point before the end record.
+  SnapshotArchivePoint commit();
+  std::int64_t frames() const { return point_.frames; }
 
  private:
   void header(const std::vector<FrameSegment>& walls);
 
-  AtomicFileWriter file_;
+  PartialFile file_;
   std::string provenance_;
   BinaryWriter record_;
-  std::vector<FrameSegment> walls_;
-  bool header_written_ = false;
-  std::int64_t frames_ = 0;
+  SnapshotArchivePoint point_;
 };
 
 class SnapshotArchiveReader {

@@ -18,6 +18,12 @@ namespace {
   throw std::runtime_error("cannot " + what + " " + path.string() + ": " + std::strerror(error));
 }
 
+// The same for a failure on the temporary file: the message names the file the user asked for.
+[[noreturn]] void fail_temp(const fs::path& path, const fs::path& temp, const std::string& what, int error) {
+  throw std::runtime_error("cannot " + what + " " + path.string() + " (temporary file " + temp.filename().string() +
+                           "): " + std::strerror(error));
+}
+
 // Closes the descriptor on every exit path; close errors matter only on the success path,
 // where the caller checks them through release().
 class FileDescriptor {
@@ -55,14 +61,14 @@ class TempFileGuard {
   bool armed_ = true;
 };
 
-void write_all(int fd, std::string_view contents, const fs::path& temp) {
+void write_all(int fd, std::string_view contents, const fs::path& path, const fs::path& temp) {
   const char* data = contents.data();
   std::size_t left = contents.size();
   while (left > 0) {
     ssize_t written = ::write(fd, data, left);
     if (written < 0) {
       if (errno == EINTR) continue;
-      fail(temp, "write", errno);
+      fail_temp(path, temp, "write", errno);
     }
     data += written;
     left -= static_cast<std::size_t>(written);
@@ -92,7 +98,7 @@ AtomicFileWriter::AtomicFileWriter(fs::path path) : path_(std::move(path)) {
   create_parent_directories(path_.parent_path());
   temp_ = path_.parent_path() / ("." + path_.filename().string() + ".tmp." + std::to_string(::getpid()));
   fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd_ < 0) fail(temp_, "create", errno);
+  if (fd_ < 0) fail_temp(path_, temp_, "create", errno);
 }
 
 AtomicFileWriter::~AtomicFileWriter() {
@@ -104,7 +110,7 @@ AtomicFileWriter::~AtomicFileWriter() {
 
 void AtomicFileWriter::write(std::string_view bytes) {
   if (fd_ < 0) fail(path_, "write (already committed)", EBADF);
-  write_all(fd_, bytes, temp_);
+  write_all(fd_, bytes, path_, temp_);
 }
 
 void AtomicFileWriter::commit(bool durable) {
@@ -112,8 +118,8 @@ void AtomicFileWriter::commit(bool durable) {
   FileDescriptor fd(fd_);
   fd_ = -1;
   TempFileGuard guard(temp_);
-  if (durable && ::fsync(fd.get()) != 0) fail(temp_, "fsync", errno);
-  if (::close(fd.release()) != 0) fail(temp_, "close", errno);
+  if (durable && ::fsync(fd.get()) != 0) fail_temp(path_, temp_, "fsync", errno);
+  if (::close(fd.release()) != 0) fail_temp(path_, temp_, "close", errno);
   if (::rename(temp_.c_str(), path_.c_str()) != 0) fail(path_, "replace", errno);
   guard.disarm();
   if (durable) sync_directory(path_.parent_path());

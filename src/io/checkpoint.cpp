@@ -10,11 +10,17 @@ namespace debrisbox {
 
 namespace {
 constexpr std::string_view kMagic = "debrisbox-checkpoint";
-constexpr std::uint32_t kFormat = 1;
+constexpr std::uint32_t kFormat = 2;
 }  // namespace
 
-Checkpoint make_checkpoint(const Simulation& sim, const std::string& scene_name, const std::string& scene_hash,
-                           const WatchdogMemory& watchdog, const std::vector<std::string>& series_lines) {
+const std::string* Checkpoint::observer(std::string_view name) const {
+  for (const ObserverState& o : observers) {
+    if (o.name == name) return &o.bytes;
+  }
+  return nullptr;
+}
+
+Checkpoint make_checkpoint(const Simulation& sim, const std::string& scene_name, const std::string& scene_hash) {
   Checkpoint c;
   c.program_version = kVersion;
   c.scene_name = scene_name;
@@ -36,8 +42,6 @@ Checkpoint make_checkpoint(const Simulation& sim, const std::string& scene_name,
   c.alive = s.alive;
   c.pairs = sim.pair_history();
   c.walls = sim.wall_history();
-  c.watchdog = watchdog;
-  c.series_lines = series_lines;
   return c;
 }
 
@@ -84,21 +88,26 @@ std::string encode_checkpoint(const Checkpoint& c) {
     w.i32(h.seg);
     w.f64(h.shear);
   }
-  w.u8(c.watchdog.started ? 1 : 0);
-  w.f64(c.watchdog.energy_min);
-  w.f64(c.watchdog.kinetic_peak);
-  w.u64(c.series_lines.size());
-  for (const std::string& l : c.series_lines) w.str(l);
+  w.u64(c.observers.size());
+  for (const ObserverState& o : c.observers) {
+    w.str(o.name);
+    w.str(o.bytes);
+  }
   return w.bytes();
 }
 
 Checkpoint decode_checkpoint(const std::string& bytes, const std::string& source) {
   BinaryReader r(bytes, source);
-  if (r.str() != kMagic) throw std::runtime_error(source + ": not a debrisbox checkpoint");
+  // Any other file must be named as such, not reported as "truncated" somewhere: look at the magic's length
+  // before reading it as a string.
+  const bool magic_fits = r.remaining() >= 8 + kMagic.size() && BinaryReader(bytes, source).u64() == kMagic.size();
+  if (!magic_fits || r.str() != kMagic) throw std::runtime_error(source + ": not a debrisbox checkpoint");
   const std::uint32_t format = r.u32();
   if (format != kFormat) {
-    throw std::runtime_error(source + ": checkpoint format " + std::to_string(format) + ", this program reads " +
-                             std::to_string(kFormat));
+    const std::string why = format < kFormat ? " (an older debrisbox's, without the observers' state a resume needs)"
+                                             : " (a newer debrisbox's)";
+    throw std::runtime_error(source + ": checkpoint format " + std::to_string(format) + why + ", this program (" +
+                             kVersion + ") reads format " + std::to_string(kFormat) + " only: run the scene again");
   }
   Checkpoint c;
   c.program_version = r.str();
@@ -141,11 +150,11 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& source
     check_id(h.i, n);
     check_id(h.seg, c.segment_count);
   }
-  c.watchdog.started = r.u8() != 0;
-  c.watchdog.energy_min = r.f64();
-  c.watchdog.kinetic_peak = r.f64();
-  c.series_lines.resize(count(8));
-  for (std::string& l : c.series_lines) l = r.str();
+  c.observers.resize(count(16));
+  for (ObserverState& o : c.observers) {
+    o.name = r.str();
+    o.bytes = r.str();
+  }
   if (!r.at_end()) throw std::runtime_error(source + ": trailing bytes after the checkpoint");
   return c;
 }

@@ -1,16 +1,30 @@
 // Checkpoints: the complete state of a run at one step, bit for bit, so that a resumed run
-// reproduces the uninterrupted one exactly. Little-endian binary (io/binary_stream.h), atomic writes.
+// reproduces the uninterrupted one exactly: the simulation's state and contact histories, and the state of
+// every observer of the run (series, analyses, wall probes, frames, the run loop's own), each as an opaque
+// named block that the observer encodes and decodes itself. Little-endian binary (io/binary_stream.h),
+// atomic writes.
+//
+// Format 2 (debrisbox 0.2): str magic "debrisbox-checkpoint", u32 format, str program version, scene name,
+// scene hash, f64 dt, time origin, u64 steps, removed, wall segments, the particle arrays, the pair and wall
+// histories, then u64 observer blocks, each str name and str bytes. Format 1 had no observer blocks: a run
+// resumed from it could not reproduce its analyses, so it is refused.
 #pragma once
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "model/particle_state.h"
 #include "sim/simulation.h"
-#include "sim/watchdog.h"
 
 namespace debrisbox {
+
+// One observer's state, encoded by the observer (its name is its key).
+struct ObserverState {
+  std::string name;
+  std::string bytes;
+};
 
 struct Checkpoint {
   std::string program_version;
@@ -26,14 +40,15 @@ struct Checkpoint {
   std::vector<std::uint8_t> fixed, alive;
   std::vector<PairHistory> pairs;
   std::vector<WallHistory> walls;
-  WatchdogMemory watchdog;
-  std::vector<std::string> series_lines;
+  std::vector<ObserverState> observers;
 
   double time() const { return time_origin + static_cast<double>(steps) * dt; }
+  // The state saved under `name`, or null.
+  const std::string* observer(std::string_view name) const;
 };
 
-Checkpoint make_checkpoint(const Simulation& sim, const std::string& scene_name, const std::string& scene_hash,
-                           const WatchdogMemory& watchdog, const std::vector<std::string>& series_lines);
+// The simulation's part of a checkpoint (no observer blocks).
+Checkpoint make_checkpoint(const Simulation& sim, const std::string& scene_name, const std::string& scene_hash);
 
 // Particle state of a checkpoint, masses computed with `density`.
 ParticleState checkpoint_state(const Checkpoint& c, double density);

@@ -691,8 +691,10 @@ PlotResult render_gnuplot(const std::string& plots_dir, const std::string& name,
   const fs::path png = dir / (name + ".png");
   const std::string pid = std::to_string(::getpid());
   const std::string temp_png = "." + name + ".png.tmp." + pid;
-  const std::string temp_script = "." + name + ".gp.run." + pid;
-  const std::string log = "." + name + ".log." + pid;
+  // Every temporary name is `.NAME.tmp.PID`, as everywhere in debrisbox, so that what a killed run leaves
+  // is recognised and cleared by the next run into the folder (app/output_folder.h).
+  const std::string temp_script = "." + name + ".gp.run.tmp." + pid;
+  const std::string log = "." + name + ".log.tmp." + pid;
 
   // The user's script outputs <name>.png; gnuplot runs a copy that differs only in its output line
   // (so gnuplot's line numbers match the user's script) and draws into a temp file, because gnuplot

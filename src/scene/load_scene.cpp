@@ -513,7 +513,7 @@ Water read_water(const JsonReader& w) {
 }
 
 // The keys of `output`.
-const JsonReader::Keys kOutputKeys = {"series", "checkpoints", "front_direction", "frames"};
+const JsonReader::Keys kOutputKeys = {"series", "checkpoints", "checkpoint_every", "front_direction", "frames"};
 
 // `output.frames` of an `output` object (which must have it).
 FrameSettings read_frame_settings(const JsonReader& o) {
@@ -745,6 +745,8 @@ Scene build_scene(const json& root, const std::string& file) {
       prev = t;
       first = false;
     }
+    s.output.checkpoint_every = o.number_or("checkpoint_every", defaults.output.checkpoint_every,
+                                            NumberRule::non_negative(), "s of wall time (0: no rolling checkpoint)");
     s.output.front_direction = unit_vector(o, "front_direction", defaults.output.front_direction);
   }
 
@@ -791,6 +793,9 @@ Scene build_scene(const json& root, const std::string& file) {
   }
 
   s.canonical_json = effective.dump(-1, ' ', false, json::error_handler_t::replace);
+  json identity = effective;
+  if (identity.contains("output") && identity["output"].is_object()) identity["output"].erase("checkpoint_every");
+  s.identity_json = identity.dump(-1, ' ', false, json::error_handler_t::replace);
   return s;
 }
 

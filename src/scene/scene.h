@@ -155,6 +155,9 @@ struct OutputSettings {
   std::optional<FrameSettings> frames;
   bool series = true;                  // series.csv
   std::vector<double> checkpoints;     // s, simulated times at which a checkpoint is written
+  double checkpoint_every = 60.0;      // s of wall time between rolling checkpoints (0: none), for the scene's
+                                       // prerequisites too; not part of the scene's identity (its hash), so a
+                                       // resume may change it
   Vec2d front_direction{1.0, 0.0};     // unit vector; front = max over particles of x·d
 };
 
@@ -177,9 +180,11 @@ struct Scene {
   std::optional<Domain> domain;   // absent: bounding box of walls and particles, widened (see README)
   WatchdogSettings watchdog;
   OutputSettings output;
-  // The effective scene (file + overrides + defaults) as canonical JSON text: what summary.json
-  // embeds and what the scene hash is computed from.
+  // The effective scene (file + overrides + defaults) as canonical JSON text: what summary.json embeds.
   std::string canonical_json;
+  // The same without the settings that do not change the results (output.checkpoint_every): what the
+  // scene hash is computed from.
+  std::string identity_json;
 };
 
 }  // namespace debrisbox

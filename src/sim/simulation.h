@@ -63,6 +63,8 @@ class Simulation {
   // Removes particles whose centre is outside [lo, hi]; returns how many were removed now.
   std::int64_t remove_outside(Vec2d lo, Vec2d hi);
   std::int64_t removed() const { return removed_; }
+  // Particles removed before this Simulation took over the state (a checkpoint's count).
+  void restore_removed(std::int64_t removed) { removed_ = removed; }
   std::int64_t alive_count() const;
 
   ContactMeasure measure_contacts() const;

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "../scenes/cli_fixture.h"
+#include "io/checkpoint.h"
 
 namespace debrisbox {
 namespace {
@@ -78,7 +79,13 @@ TEST_F(PaperScenes, MainJobRunsTheChainThenReusesTheCache) {
   ASSERT_EQ(again.status, 0) << again.err;
   EXPECT_NE(again.err.find("reusing the cached state of debris_flow at t = 6.5 s"), std::string::npos) << again.err;
   EXPECT_EQ(again.err.find("running the prerequisite"), std::string::npos) << again.err;
-  EXPECT_EQ(slurp(*dir_ / "deposition/checkpoints/final.ckpt"), slurp(*dir_ / "deposition_again/checkpoints/final.ckpt"));
+  // The same state bit for bit (the observers' blocks differ: the second run drew no frames).
+  const auto state = [](const fs::path& file) {
+    Checkpoint c = read_checkpoint(file);
+    c.observers.clear();
+    return encode_checkpoint(c);
+  };
+  EXPECT_EQ(state(*dir_ / "deposition/checkpoints/final.ckpt"), state(*dir_ / "deposition_again/checkpoints/final.ckpt"));
   // What the main job leaves beside its CSVs: frames, the video and the plots.
   EXPECT_TRUE(fs::exists(*dir_ / "deposition/frames/frame_00000.png"));
   EXPECT_TRUE(fs::exists(*dir_ / "deposition/deposition.mp4"));

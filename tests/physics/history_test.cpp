@@ -66,7 +66,7 @@ std::unique_ptr<Simulation> resume(const Checkpoint& c) {
 TEST(History, StaticFrictionHoldsAcrossACheckpoint) {
   auto one_go = testing::make_simulation(wedge_json());
   while (one_go->time() < 1.0 - 1e-9) one_go->step();
-  const Checkpoint saved = decode_checkpoint(encode_checkpoint(make_checkpoint(*one_go, "wedge", "h", {}, {})), "mem");
+  const Checkpoint saved = decode_checkpoint(encode_checkpoint(make_checkpoint(*one_go, "wedge", "h")), "mem");
   ASSERT_EQ(saved.walls.size(), 2u);  // both wall contacts carry a stretched spring
   const double x1 = one_go->state().x[0], y1 = one_go->state().y[0];
   while (one_go->time() < 2.0 - 1e-9) one_go->step();

@@ -60,6 +60,26 @@ inline CliResult run_cli(const ScratchDir& dir, const std::string& args) {
   return r;
 }
 
+// Starts `debrisbox ARGS` in the background (output to .stdout/.stderr of the folder); returns its pid, which
+// is debrisbox's own (the shell execs it), so that a test can signal it.
+inline pid_t spawn_cli(const ScratchDir& dir, const std::string& args) {
+  const std::string cmd = "cd '" + dir.path().string() + "' && exec '" + std::string(DEBRISBOX_EXE) + "' " + args +
+                          " > .stdout 2> .stderr < /dev/null";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  return pid;
+}
+
+// Waits for a spawned run; its exit status, or 128 + the signal that ended it.
+inline int wait_cli(pid_t pid) {
+  int raw = 0;
+  if (waitpid(pid, &raw, 0) != pid) return -1;
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+}
+
 inline std::string source_path(const std::string& relative) {
   return std::string(DEBRISBOX_SOURCE_DIR) + "/" + relative;
 }

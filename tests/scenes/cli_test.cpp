@@ -62,8 +62,9 @@ TEST(Cli, RunWritesSeriesSummaryAndCheckpoints) {
   EXPECT_EQ(summary["particles"]["count"], 80);
   EXPECT_EQ(summary["steps"], 8000);
   EXPECT_EQ(summary["watchdog"]["state"], "ok");
-  EXPECT_GT(summary["particle_steps_per_s"].get<double>(), 0.0);
-  EXPECT_GT(summary["real_time_factor"].get<double>(), 0.0);
+  EXPECT_GT(summary["process"]["particle_steps_per_s"].get<double>(), 0.0);
+  EXPECT_GT(summary["process"]["real_time_factor"].get<double>(), 0.0);
+  EXPECT_EQ(summary["process"]["steps"], 8000);
   EXPECT_EQ(summary["settings"]["time"]["dt"], 2.5e-4);
   const std::string series = slurp(out / "series.csv");
   EXPECT_EQ(series.rfind("# debrisbox ", 0), 0u) << "provenance line first";

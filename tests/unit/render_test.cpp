@@ -673,7 +673,9 @@ TEST_F(RenderFiles, FrameWorkerAbandonedLeavesNoVideo) {
     for (int i = 0; i < 3; ++i) worker.submit(known_snapshot());
   }  // destroyed without finish(), e.g. the simulation threw
   EXPECT_FALSE(fs::exists(dir_ / "run.mp4"));
-  EXPECT_FALSE(fs::exists(dir_ / "run.tmp.mp4"));
+  for (const auto& e : fs::directory_iterator(dir_)) {
+    EXPECT_EQ(e.path().filename().string().find("run.mp4"), std::string::npos) << "left " << e.path();
+  }
 }
 
 }  // namespace

@@ -74,12 +74,74 @@ TEST_F(SnapshotArchiveTest, FramesComeBackInOrderToSinglePrecision) {
   EXPECT_FALSE(r.next());
 }
 
-TEST_F(SnapshotArchiveTest, AbandonedWriterLeavesNoFile) {
+// A writer abandoned (a killed or failed run) leaves no snapshots.bin, only its hidden partial file, which a
+// resumed run continues.
+TEST_F(SnapshotArchiveTest, AbandonedWriterLeavesOnlyItsPartialFile) {
   {
     SnapshotArchiveWriter w(dir_ / "snapshots.bin", "p");
     w.append(frame(0));
   }
-  EXPECT_TRUE(fs::is_empty(dir_));
+  EXPECT_FALSE(fs::exists(dir_ / "snapshots.bin"));
+  EXPECT_TRUE(fs::exists(dir_ / ".snapshots.bin.partial"));
+}
+
+// What a checkpoint records is enough to continue the file: from the killed run's partial file (what was
+// appended after the point is cut) or from a finished file's first bytes; the result is the file an
+// uninterrupted writer makes.
+TEST_F(SnapshotArchiveTest, ContinuesFromARecordedPoint) {
+  const fs::path whole = dir_ / "whole" / "snapshots.bin";
+  {
+    SnapshotArchiveWriter w(whole, "p");
+    for (int i = 0; i < 4; ++i) w.append(frame(0.05 * i));
+    w.commit();
+  }
+  const fs::path path = dir_ / "snapshots.bin";
+  SnapshotArchivePoint point;
+  {
+    SnapshotArchiveWriter w(path, "p");
+    for (int i = 0; i < 2; ++i) w.append(frame(0.05 * i));
+    point = w.sync();
+    w.append(frame(0.05 * 2));  // after the checkpoint: must be cut
+  }
+  EXPECT_EQ(point.frames, 2);
+  {
+    SnapshotArchiveWriter w(path, "p", point, {PartialFile::partial_path(path)});
+    for (int i = 2; i < 4; ++i) w.append(frame(0.05 * i));
+    w.commit();
+  }
+  EXPECT_EQ(read_file(path), read_file(whole));
+  // From the finished file of another folder (a run resumed elsewhere): the same bytes again.
+  const fs::path elsewhere = dir_ / "elsewhere" / "snapshots.bin";
+  {
+    SnapshotArchiveWriter w(elsewhere, "p", point, {PartialFile::partial_path(elsewhere), whole});
+    for (int i = 2; i < 4; ++i) w.append(frame(0.05 * i));
+    w.commit();
+  }
+  EXPECT_EQ(read_file(elsewhere), read_file(whole));
+}
+
+TEST_F(SnapshotArchiveTest, ContinuingFromAnotherRunsFileIsRefused) {
+  const fs::path other = dir_ / "other" / "snapshots.bin";
+  {
+    SnapshotArchiveWriter w(other, "another scene");
+    for (int i = 0; i < 3; ++i) w.append(frame(0.05 * i));
+    w.commit();
+  }
+  SnapshotArchivePoint point;
+  {
+    SnapshotArchiveWriter w(dir_ / "snapshots.bin", "p");
+    w.append(frame(0));
+    point = w.sync();
+  }
+  fs::remove(PartialFile::partial_path(dir_ / "snapshots.bin"));
+  try {
+    SnapshotArchiveWriter w(dir_ / "snapshots.bin", "p", point, {PartialFile::partial_path(dir_ / "snapshots.bin"), other});
+    FAIL() << "continued from another run's file";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(".snapshots.bin.partial: missing"), std::string::npos) << what;
+    EXPECT_NE(what.find("not the ones the checkpoint saw"), std::string::npos) << what;
+  }
 }
 
 TEST_F(SnapshotArchiveTest, OtherWallsInALaterFrameAreRefused) {
