@@ -106,4 +106,15 @@ double Bed::height(Vec2d p) const { return std::sqrt(nearest(p).distance2); }
 
 Vec2d Bed::closest_point(Vec2d p) const { return nearest(p).point; }
 
+std::vector<Vec2d> bed_polyline(const Scene& scene) {
+  for (const Wall& w : scene.walls) {
+    if (w.name == scene.analysis->bed) {
+      std::vector<Vec2d> p = w.points;
+      if (w.closed) p.push_back(w.points.front());
+      return p;
+    }
+  }
+  return {};
+}
+
 }  // namespace debrisbox

@@ -64,4 +64,7 @@ class Bed {
   std::vector<Node> nodes_;  // nodes_[0] is the root
 };
 
+// The polyline of the scene's analysis bed (/analysis/bed names one of its walls), closed walls closed.
+std::vector<Vec2d> bed_polyline(const Scene& scene);
+
 }  // namespace debrisbox

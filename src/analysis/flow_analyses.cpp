@@ -15,17 +15,6 @@ namespace debrisbox {
 
 namespace {
 
-std::vector<Vec2d> bed_polyline(const Scene& scene) {
-  for (const Wall& w : scene.walls) {
-    if (w.name == scene.analysis->bed) {
-      std::vector<Vec2d> p = w.points;
-      if (w.closed) p.push_back(w.points.front());
-      return p;
-    }
-  }
-  return {};
-}
-
 std::string fmt(const char* f, double a) {
   char b[64];
   std::snprintf(b, sizeof b, f, a);

@@ -7,23 +7,8 @@
 
 namespace debrisbox {
 
-namespace {
-
-std::vector<Vec2d> bed_points(const Scene& scene) {
-  for (const Wall& w : scene.walls) {
-    if (w.name == scene.analysis->bed) {
-      std::vector<Vec2d> p = w.points;
-      if (w.closed) p.push_back(w.points.front());
-      return p;
-    }
-  }
-  return {};
-}
-
-}  // namespace
-
 WallLoadEstimate::WallLoadEstimate(const Scene& scene, Vec2d wall_base, Vec2d wall_normal)
-    : settings_(*scene.analysis), bed_(bed_points(scene)), rho_s_(scene.density), base_(wall_base), normal_(wall_normal) {
+    : settings_(*scene.analysis), bed_(bed_polyline(scene)), rho_s_(scene.density), base_(wall_base), normal_(wall_normal) {
   if (scene.water) rho_w_ = scene.water->density;
 }
 
