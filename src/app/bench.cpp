@@ -77,7 +77,7 @@ BenchSetup settle_box(int n) {
   ModelTerms terms = ModelTerms::from_scene(b.scene);
   terms.dt = 1.5e-3;
   terms.damping = GlobalDamping{2e3, 50.0};
-  Simulation sim(terms, build_wall_segments(b.scene.walls), {}, std::move(state), 0.0, 0);
+  Simulation sim(terms, build_wall_segments(b.scene.walls), std::move(state), 0.0, 0);
   // Fall, then settle until the mean speed is below 1 cm/s (at most 15 s more).
   const double fall = std::sqrt(2.0 * height / 9.81);
   const auto fall_steps = static_cast<std::int64_t>(fall / terms.dt);
@@ -135,7 +135,7 @@ Simulation collapse(const BenchSetup& b, bool water) {
   const double theta = 30.0 * M_PI / 180.0;
   terms.gravity = {9.81 * std::sin(theta), -9.81 * std::cos(theta)};
   std::vector<Wall> walls = {scene.walls.front()};  // the gate is gone
-  return Simulation(terms, build_wall_segments(walls), {}, b.settled, 0.0, 0);
+  return Simulation(terms, build_wall_segments(walls), b.settled, 0.0, 0);
 }
 
 }  // namespace
@@ -168,8 +168,8 @@ int bench_command(const BenchOptions& options) {
   for (int n : options.sizes) {
     const BenchSetup b = settle_box(n);
     if (wants("pile")) {
-      Simulation sim(ModelTerms::from_scene(b.scene), build_wall_segments(b.scene.walls), {}, b.settled, 0.0, 0);
-      report(measure("pile", sim, options.min_seconds, options.steps, 200));
+      const auto sim = make_simulation(b.scene, b.settled);
+      report(measure("pile", *sim, options.min_seconds, options.steps, 200));
     }
     if (wants("collapse")) {
       // Measured after 0.5 s of flow, when the front has spread and contacts are ~1.5 per particle.

@@ -172,14 +172,8 @@ std::optional<StartState> start_state(const RunRequest& req, int& status) {
   return s;
 }
 
-std::unique_ptr<Simulation> make_simulation(const Scene& scene, StartState start) {
-  const std::vector<WallSegment> segments = build_wall_segments(scene.walls);
-  std::vector<std::uint8_t> record(segments.size(), 0);
-  for (std::size_t k = 0; k < segments.size(); ++k) {
-    record[k] = scene.walls[static_cast<std::size_t>(segments[k].wall)].record_forces ? 1 : 0;
-  }
-  auto sim = std::make_unique<Simulation>(ModelTerms::from_scene(scene), segments, record, std::move(start.particles),
-                                          start.time_origin, start.steps);
+std::unique_ptr<Simulation> started_simulation(const Scene& scene, StartState start) {
+  auto sim = make_simulation(scene, std::move(start.particles), start.time_origin, start.steps);
   sim->restore_history(start.pairs, start.walls);
   sim->restore_removed(start.removed);
   return sim;
@@ -387,7 +381,7 @@ int run_one(const RunRequest& request) {
   std::optional<StartState> start = start_state(req, status);
   if (!start) return status;
   const Scene& scene = req.scene();
-  std::unique_ptr<Simulation> sim = make_simulation(scene, std::move(*start));
+  std::unique_ptr<Simulation> sim = started_simulation(scene, std::move(*start));
   const std::int64_t end_steps = std::llround((req.end - sim->time_origin()) / scene.time.dt);
   RunLoop loop(*sim, scene, req.hash(), scene_domain(scene, req.plan->root_state), req.plan->limits[req.index].critical,
                end_steps, req.out_dir, req.checkpoint_every);

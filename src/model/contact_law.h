@@ -13,14 +13,22 @@
 
 namespace debrisbox {
 
-// Coefficients of one contact, fixed for its lifetime (restitution is converted to dashpots at load
-// or at contact creation, where the effective mass is known).
-struct SpringDashpotCoulomb {
+// The law of one interaction class (particle-particle, particle-wall): springs and friction, the same
+// for every contact of the class for the whole run.
+struct ContactLaw {
   double kn = 0.0;     // N/m
   double ks = 0.0;     // N/m
   double mu = 0.0;     // Coulomb friction coefficient
+};
+
+// What one contact carries for its lifetime: its coefficients, set when it begins (dashpots from the
+// class's values, or from a restitution and the pair's effective mass; the water-drag factor from the
+// smaller disk), and its history, the tangential spring. Particle and wall contacts carry the same.
+struct ContactState {
   double eta_n = 0.0;  // N·s/m
   double eta_s = 0.0;  // N·s/m
+  double drag = 0.0;   // CD a rho_w / 2 (0 when dry), kg/m^2 per metre of depth
+  double shear = 0.0;  // m, tangential spring elongation (0 when not touching)
 };
 
 struct ContactForce {
@@ -40,28 +48,28 @@ inline double dashpot_for_damping_ratio(double zeta, double m_eff, double k) {
   return 2.0 * zeta * std::sqrt(m_eff * k);
 }
 
-// One step of the spring-dashpot-Coulomb law for a touching contact (overlap > 0).
-// `shear` is the contact's tangential spring elongation s (m), advanced here: s += vs dt.
+// One step of the spring-dashpot-Coulomb law for a touching contact (overlap > 0), with the contact's
+// dashpots. `c.shear` is its tangential spring elongation s (m), advanced here: s += vs dt.
 // Normal: fn = max(kn overlap - eta_n vn, 0) (no tension).
 // Tangential (Cundall-Strack): trial fs = -(ks s + eta_s vs); when |fs| > mu fn the contact slips:
 // fs = mu fn in the direction of the trial force, s is rescaled so that the spring alone carries it
 // (s = -fs/ks), and the dashpot adds nothing while slipping.
-inline ContactForce spring_dashpot_coulomb(const SpringDashpotCoulomb& p, double overlap, double vn,
-                                           double vs, double dt, double& shear) {
+inline ContactForce spring_dashpot_coulomb(const ContactLaw& law, ContactState& c, double overlap, double vn,
+                                           double vs, double dt) {
   ContactForce f;
-  f.fn = p.kn * overlap - p.eta_n * vn;
+  f.fn = law.kn * overlap - c.eta_n * vn;
   if (f.fn <= 0.0) {
     // Separating faster than the spring pushes: no tension, hence no friction either.
     f.fn = 0.0;
-    shear = 0.0;
+    c.shear = 0.0;
     return f;
   }
-  shear += vs * dt;
-  const double trial = -(p.ks * shear + p.eta_s * vs);
-  const double limit = p.mu * f.fn;
+  c.shear += vs * dt;
+  const double trial = -(law.ks * c.shear + c.eta_s * vs);
+  const double limit = law.mu * f.fn;
   if (std::abs(trial) > limit) {
     f.fs = std::copysign(limit, trial);
-    shear = p.ks > 0.0 ? -f.fs / p.ks : 0.0;
+    c.shear = law.ks > 0.0 ? -f.fs / law.ks : 0.0;
   } else {
     f.fs = trial;
   }

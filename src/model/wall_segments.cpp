@@ -29,6 +29,7 @@ std::vector<WallSegment> build_wall_segments(const std::vector<Wall>& walls) {
         s.ux = (ex - s.ax) / s.length;
         s.uy = (ey - s.ay) / s.length;
         s.wall = static_cast<std::int32_t>(w);
+        s.records = wall.record_forces;
         out.push_back(s);
       }
     }

@@ -16,6 +16,7 @@ struct WallSegment {
   std::int32_t prev = -1; // segment sharing the start point (same polyline), -1 if none
   std::int32_t next = -1; // segment sharing the end point, -1 if none
   std::int32_t wall = 0;  // index of the scene wall (polyline) it belongs to
+  bool records = false;   // its wall records forces (a wall probe): the step keeps its force and moment
 
   double bx() const { return ax + ux * length; }
   double by() const { return ay + uy * length; }

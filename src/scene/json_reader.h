@@ -19,6 +19,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/format.h"
+
 #include "scene/scene.h"
 
 namespace debrisbox {
@@ -157,8 +159,6 @@ class JsonReader {
   std::vector<std::string_view> keys_;  // declared keys (objects only)
 };
 
-// Shortest readable form of a number for messages ("0.00025", "5", "1e+06").
-std::string format_number(double v);
 // A string as a JSON literal, quotes and escapes included: how messages show what was found.
 std::string json_quote(std::string_view s);
 

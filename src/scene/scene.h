@@ -7,12 +7,9 @@
 #include <string>
 #include <vector>
 
-namespace debrisbox {
+#include "common/vec2.h"
 
-struct Vec2d {
-  double x = 0.0;
-  double y = 0.0;
-};
+namespace debrisbox {
 
 // One disk given explicitly (scene `particles.list[k]`).
 struct ParticleSpec {

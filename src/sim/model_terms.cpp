@@ -16,8 +16,8 @@ InteractionLaw make_law(const InteractionClass& c) {
     l.from_restitution = true;
     l.zeta = damping_ratio_from_restitution(c.restitution);
   } else {
-    l.law.eta_n = c.eta_n;
-    l.law.eta_s = c.eta_s;
+    l.eta_n = c.eta_n;
+    l.eta_s = c.eta_s;
   }
   return l;
 }
@@ -26,7 +26,7 @@ InteractionLaw make_law(const InteractionClass& c) {
 // (the largest ratio the class produces: m_eff <= m).
 double class_zeta(const InteractionLaw& l, double m) {
   if (l.from_restitution) return l.zeta;
-  return l.law.eta_n / (2.0 * std::sqrt(m * l.law.kn));
+  return l.eta_n / (2.0 * std::sqrt(m * l.law.kn));
 }
 
 }  // namespace

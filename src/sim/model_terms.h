@@ -12,10 +12,12 @@
 
 namespace debrisbox {
 
+// An interaction class as the step uses it: its law, and how each of its contacts gets its dashpots.
 struct InteractionLaw {
-  SpringDashpotCoulomb law;    // eta_n/eta_s used as given when !from_restitution
+  ContactLaw law;
   bool from_restitution = false;
-  double zeta = 0.0;           // damping ratio when from_restitution
+  double zeta = 0.0;                // damping ratio, when from_restitution
+  double eta_n = 0.0, eta_s = 0.0;  // N·s/m, the dashpots of every contact otherwise
 };
 
 struct ModelTerms {

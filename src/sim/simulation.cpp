@@ -5,20 +5,17 @@
 
 namespace debrisbox {
 
-Simulation::Simulation(ModelTerms terms, std::vector<WallSegment> segments,
-                       std::vector<std::uint8_t> record_segment, ParticleState state, double time_origin,
+Simulation::Simulation(ModelTerms terms, std::vector<WallSegment> segments, ParticleState state, double time_origin,
                        std::int64_t steps)
     : terms_(std::move(terms)),
       segments_(std::move(segments)),
-      record_segment_(std::move(record_segment)),
       state_(std::move(state)),
       detector_(segments_, terms_.water ? terms_.water->gap : 0.0,
                 [this](PairSlot& p) { init_pair(p); }, [this](WallSlot& w) { init_wall(w); }),
       time_origin_(time_origin),
       steps_(steps) {
   reach_ = terms_.water ? terms_.water->gap : 0.0;
-  record_segment_.resize(segments_.size(), 0);
-  any_record_ = std::any_of(record_segment_.begin(), record_segment_.end(), [](auto r) { return r != 0; });
+  any_record_ = std::any_of(segments_.begin(), segments_.end(), [](const WallSegment& s) { return s.records; });
   seg_fx_.assign(segments_.size(), 0.0);
   seg_fy_.assign(segments_.size(), 0.0);
   seg_moment_.assign(segments_.size(), 0.0);
@@ -35,35 +32,37 @@ Simulation::Simulation(ModelTerms terms, std::vector<WallSegment> segments,
   detector_.insert_particles(state_);
 }
 
-// Per-contact coefficients, fixed for the contact's lifetime: dashpots from restitution need the
-// effective mass of the pair; drag uses the smaller disk's radius and CD (DESIGN §2).
+namespace {
+
+// The coefficients a contact gets when it begins, fixed for its lifetime: dashpots from a restitution need
+// the effective mass of the pair; drag uses the smaller disk's radius and CD (docs/design.md, the model).
+ContactState begun_contact(const InteractionLaw& l, double m_eff, double half_drag) {
+  ContactState c;
+  if (l.from_restitution) {
+    c.eta_n = dashpot_for_damping_ratio(l.zeta, m_eff, l.law.kn);
+    c.eta_s = dashpot_for_damping_ratio(l.zeta, m_eff, l.law.ks);
+  } else {
+    c.eta_n = l.eta_n;
+    c.eta_s = l.eta_s;
+  }
+  c.drag = half_drag;
+  return c;
+}
+
+}  // namespace
+
 void Simulation::init_pair(PairSlot& p) const {
   const auto i = static_cast<std::size_t>(p.i), j = static_cast<std::size_t>(p.j);
-  const InteractionLaw& l = terms_.particle_particle;
-  if (l.from_restitution) {
-    const double mi = state_.mass[i], mj = state_.mass[j];
-    // A fixed disk acts as infinitely heavy: m_eff is then the mobile disk's mass.
-    const double m_eff = state_.fixed[i] ? mj : state_.fixed[j] ? mi : mi * mj / (mi + mj);
-    p.eta_n = dashpot_for_damping_ratio(l.zeta, m_eff, l.law.kn);
-    p.eta_s = dashpot_for_damping_ratio(l.zeta, m_eff, l.law.ks);
-  } else {
-    p.eta_n = l.law.eta_n;
-    p.eta_s = l.law.eta_s;
-  }
-  p.drag = terms_.half_drag_factor(std::min(state_.radius[i], state_.radius[j]));
+  const double mi = state_.mass[i], mj = state_.mass[j];
+  // A fixed disk acts as infinitely heavy: m_eff is then the mobile disk's mass.
+  const double m_eff = state_.fixed[i] ? mj : state_.fixed[j] ? mi : mi * mj / (mi + mj);
+  p.contact = begun_contact(terms_.particle_particle, m_eff,
+                            terms_.half_drag_factor(std::min(state_.radius[i], state_.radius[j])));
 }
 
 void Simulation::init_wall(WallSlot& w) const {
   const auto i = static_cast<std::size_t>(w.i);
-  const InteractionLaw& l = terms_.particle_wall;
-  if (l.from_restitution) {
-    w.eta_n = dashpot_for_damping_ratio(l.zeta, state_.mass[i], l.law.kn);
-    w.eta_s = dashpot_for_damping_ratio(l.zeta, state_.mass[i], l.law.ks);
-  } else {
-    w.eta_n = l.law.eta_n;
-    w.eta_s = l.law.eta_s;
-  }
-  w.drag = terms_.half_drag_factor(state_.radius[i]);
+  w.contact = begun_contact(terms_.particle_wall, state_.mass[i], terms_.half_drag_factor(state_.radius[i]));
 }
 
 namespace {
@@ -71,14 +70,12 @@ namespace {
 // One law for particle-particle and particle-wall slots (only the geometry differs): the spring, dashpot
 // and Coulomb law while touching, history ended otherwise, plus the water drag, which also acts across the
 // film. Returns the normal and tangential force on the partner j.
-template <bool kWater, class Slot>
-inline std::pair<double, double> slot_force(SpringDashpotCoulomb law, Slot& c, double overlap, double vn, double vs,
-                                            double dt) {
+template <bool kWater>
+inline std::pair<double, double> slot_force(const ContactLaw& law, ContactState& c, double overlap, double vn,
+                                            double vs, double dt) {
   double fn = 0.0, fs = 0.0;
   if (overlap > 0.0) {
-    law.eta_n = c.eta_n;
-    law.eta_s = c.eta_s;
-    const ContactForce f = spring_dashpot_coulomb(law, overlap, vn, vs, dt, c.shear);
+    const ContactForce f = spring_dashpot_coulomb(law, c, overlap, vn, vs, dt);
     fn = f.fn;
     fs = f.fs;
   } else {
@@ -126,11 +123,11 @@ void carry_across_joint(WallSlot* c, const WallSlot* end, const std::vector<Wall
   if (cs.prev < 0 && cs.next < 0) return;  // a wall of one element
   const auto i = static_cast<std::size_t>(c->i);
   const double px = state.x[i], py = state.y[i], ri = state.radius[i], far = ri + reach;
-  const bool leaving = c->shear != 0.0;  // otherwise c begins touching
+  const bool leaving = c->contact.shear != 0.0;  // otherwise c begins touching
   const std::int32_t c_lost_to = leaving ? lost_to(cs, px, py) : -1;
   for (WallSlot* n = c + 1; n != end && n->i == c->i; ++n) {
     if (n->seg != cs.prev && n->seg != cs.next) continue;
-    if ((n->shear != 0.0) == leaving) continue;  // exactly one of the two carries a spring
+    if ((n->contact.shear != 0.0) == leaving) continue;  // exactly one of the two carries a spring
     const WallSegment& ns = segments[static_cast<std::size_t>(n->seg)];
     WallGap g;
     const bool n_owned = owned_gap(ns, segments, px, py, g);
@@ -139,7 +136,7 @@ void carry_across_joint(WallSlot* c, const WallSlot* end, const std::vector<Wall
     const bool passes = leaving ? n->seg == c_lost_to && n_owned && !(g.d2 >= far * far) && ri - std::sqrt(g.d2) > 0.0
                                 : !n_owned && lost_to(ns, px, py) == c->seg;
     if (passes) {
-      std::swap(c->shear, n->shear);
+      std::swap(c->contact.shear, n->contact.shear);
       return;
     }
   }
@@ -168,7 +165,7 @@ template <bool kWater>
 void Simulation::pair_forces() {
   const double dt = terms_.dt;
   const double reach = reach_;
-  const SpringDashpotCoulomb law = terms_.particle_particle.law;
+  const ContactLaw& law = terms_.particle_particle.law;
   const double* x = state_.x.data();
   const double* y = state_.y.data();
   const double* vx = state_.vx.data();
@@ -185,7 +182,7 @@ void Simulation::pair_forces() {
     const double touch = r[i] + r[j];
     const double far = touch + reach;
     if (d2 >= far * far) {
-      c.shear = 0.0;
+      c.contact.shear = 0.0;
       continue;
     }
     const double d = std::sqrt(d2);
@@ -199,7 +196,7 @@ void Simulation::pair_forces() {
     const double rvx = vx[j] - vx[i], rvy = vy[j] - vy[i];
     const double vn = rvx * nx + rvy * ny;
     const double vs = -rvx * ny + rvy * nx - w[i] * li - w[j] * lj;
-    const auto [fn, fs] = slot_force<kWater>(law, c, overlap, vn, vs, dt);
+    const auto [fn, fs] = slot_force<kWater>(law, c.contact, overlap, vn, vs, dt);
     // Force on j: fn n + fs t, t = (-ny, nx); on i the opposite. Both get torque -fs * lever.
     const double fxj = fn * nx - fs * ny, fyj = fn * ny + fs * nx;
     fx[j] += fxj;
@@ -215,7 +212,7 @@ template <bool kWater, bool kRecord>
 void Simulation::wall_forces() {
   const double dt = terms_.dt;
   const double reach = reach_;
-  const SpringDashpotCoulomb law = terms_.particle_wall.law;
+  const ContactLaw& law = terms_.particle_wall.law;
   if constexpr (kRecord) {
     std::fill(seg_fx_.begin(), seg_fx_.end(), 0.0);
     std::fill(seg_fy_.begin(), seg_fy_.end(), 0.0);
@@ -231,13 +228,13 @@ void Simulation::wall_forces() {
     // n from the particle to the wall's closest point; the wall plays partner j, at rest.
     WallGap g;
     if (!owned_gap(s, segments_, px, py, g)) {
-      if (c.shear != 0.0) [[unlikely]] carry_across_joint(slot, end, segments_, state_, reach);
-      c.shear = 0.0;
+      if (c.contact.shear != 0.0) [[unlikely]] carry_across_joint(slot, end, segments_, state_, reach);
+      c.contact.shear = 0.0;
       continue;
     }
     const double far = ri + reach;
     if (g.d2 >= far * far) {
-      c.shear = 0.0;
+      c.contact.shear = 0.0;
       continue;
     }
     const double d = std::sqrt(g.d2);
@@ -247,16 +244,16 @@ void Simulation::wall_forces() {
       ny = g.dy / d;
     }
     const double overlap = ri - d;
-    if (c.shear == 0.0 && overlap > 0.0) [[unlikely]] carry_across_joint(slot, end, segments_, state_, reach);
+    if (c.contact.shear == 0.0 && overlap > 0.0) [[unlikely]] carry_across_joint(slot, end, segments_, state_, reach);
     const double li = ri - 0.5 * overlap;
     const double vn = -(state_.vx[i] * nx + state_.vy[i] * ny);
     const double vs = -(-state_.vx[i] * ny + state_.vy[i] * nx) - state_.omega[i] * li;
-    const auto [fn, fs] = slot_force<kWater>(law, c, overlap, vn, vs, dt);
+    const auto [fn, fs] = slot_force<kWater>(law, c.contact, overlap, vn, vs, dt);
     const double fxw = fn * nx - fs * ny, fyw = fn * ny + fs * nx;  // force on the wall
     fx_[i] -= fxw;
     fy_[i] -= fyw;
     torque_[i] -= fs * li;
-    if (kRecord && record_segment_[k]) {
+    if (kRecord && s.records) {
       seg_fx_[k] += fxw;
       seg_fy_[k] += fyw;
       const double cx = px + nx * li - seg_base_x_[k], cy = py + ny * li - seg_base_y_[k];
@@ -347,7 +344,7 @@ ContactMeasure Simulation::measure_contacts() const {
     if (!(overlap > 0.0)) continue;
     const bool i_smaller = s.radius[i] <= s.radius[j];
     note(overlap, std::min(s.radius[i], s.radius[j]), terms_.particle_particle.law.kn,
-         terms_.particle_particle.law.ks, c.shear, i_smaller ? c.i : c.j);
+         terms_.particle_particle.law.ks, c.contact.shear, i_smaller ? c.i : c.j);
   }
   for (const WallSlot& c : detector_.wall_pairs()) {
     const auto i = static_cast<std::size_t>(c.i);
@@ -355,7 +352,7 @@ ContactMeasure Simulation::measure_contacts() const {
     if (!closest_point_owned(segments_[static_cast<std::size_t>(c.seg)], segments_, s.x[i], s.y[i], cp)) continue;
     const double overlap = s.radius[i] - std::hypot(cp.cx - s.x[i], cp.cy - s.y[i]);
     if (!(overlap > 0.0)) continue;
-    note(overlap, s.radius[i], terms_.particle_wall.law.kn, terms_.particle_wall.law.ks, c.shear, c.i);
+    note(overlap, s.radius[i], terms_.particle_wall.law.kn, terms_.particle_wall.law.ks, c.contact.shear, c.i);
   }
   return m;
 }
@@ -378,21 +375,21 @@ void Simulation::restore_history(const std::vector<PairHistory>& pairs, const st
     PairSlot key;
     key.i = h.i, key.j = h.j;
     auto it = std::lower_bound(slots.begin(), slots.end(), key, pair_less);
-    if (it != slots.end() && it->i == h.i && it->j == h.j) it->shear = h.shear;
+    if (it != slots.end() && it->i == h.i && it->j == h.j) it->contact.shear = h.shear;
   }
   auto& wslots = detector_.wall_pairs();
   for (const WallHistory& h : walls) {
     WallSlot key;
     key.i = h.i, key.seg = h.seg;
     auto it = std::lower_bound(wslots.begin(), wslots.end(), key, wall_less);
-    if (it != wslots.end() && it->i == h.i && it->seg == h.seg) it->shear = h.shear;
+    if (it != wslots.end() && it->i == h.i && it->seg == h.seg) it->contact.shear = h.shear;
   }
 }
 
 std::vector<PairHistory> Simulation::pair_history() const {
   std::vector<PairHistory> out;
   for (const PairSlot& c : detector_.pairs()) {
-    if (c.shear != 0.0) out.push_back({c.i, c.j, c.shear});
+    if (c.contact.shear != 0.0) out.push_back({c.i, c.j, c.contact.shear});
   }
   return out;
 }
@@ -400,9 +397,15 @@ std::vector<PairHistory> Simulation::pair_history() const {
 std::vector<WallHistory> Simulation::wall_history() const {
   std::vector<WallHistory> out;
   for (const WallSlot& c : detector_.wall_pairs()) {
-    if (c.shear != 0.0) out.push_back({c.i, c.seg, c.shear});
+    if (c.contact.shear != 0.0) out.push_back({c.i, c.seg, c.contact.shear});
   }
   return out;
+}
+
+std::unique_ptr<Simulation> make_simulation(const Scene& scene, ParticleState state, double time_origin,
+                                            std::int64_t steps) {
+  return std::make_unique<Simulation>(ModelTerms::from_scene(scene), build_wall_segments(scene.walls), std::move(state),
+                                      time_origin, steps);
 }
 
 }  // namespace debrisbox

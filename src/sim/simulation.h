@@ -42,8 +42,8 @@ class Simulation {
  public:
   // `time0` is the simulated time of `state`; `step0` the steps already taken since time0's origin
   // (time = time0 + (steps - step0_origin) dt is kept exact by counting steps, never by summing dt).
-  Simulation(ModelTerms terms, std::vector<WallSegment> segments, std::vector<std::uint8_t> record_segment,
-             ParticleState state, double time_origin, std::int64_t steps);
+  Simulation(ModelTerms terms, std::vector<WallSegment> segments, ParticleState state, double time_origin,
+             std::int64_t steps);
 
   // Restores contact histories (after a checkpoint or a start from another scene).
   void restore_history(const std::vector<PairHistory>& pairs, const std::vector<WallHistory>& walls);
@@ -90,8 +90,7 @@ class Simulation {
 
   ModelTerms terms_;
   std::vector<WallSegment> segments_;
-  std::vector<std::uint8_t> record_segment_;
-  bool any_record_ = false;
+  bool any_record_ = false;  // some segment records forces
   ParticleState state_;
   ContactDetector detector_;
   double time_origin_;
@@ -102,5 +101,10 @@ class Simulation {
   std::vector<double> seg_fx_, seg_fy_, seg_moment_;
   std::vector<double> seg_base_x_, seg_base_y_;  // base point of each segment's wall
 };
+
+// The simulation of a scene (its model terms and wall elements) from `state`, at `steps` steps after
+// `time_origin`: the one place a Simulation is made from a scene.
+std::unique_ptr<Simulation> make_simulation(const Scene& scene, ParticleState state, double time_origin = 0.0,
+                                            std::int64_t steps = 0);
 
 }  // namespace debrisbox

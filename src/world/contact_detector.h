@@ -26,27 +26,22 @@
 #include <memory>
 #include <vector>
 
+#include "model/contact_law.h"
 #include "model/particle_state.h"
 #include "model/wall_segments.h"
 
 namespace debrisbox {
 
-// A candidate particle-particle contact, i < j, and its history.
+// A candidate particle-particle contact, i < j, with its coefficients and history (model/contact_law.h).
 struct PairSlot {
   std::int32_t i = 0, j = 0;
-  double shear = 0.0;   // tangential spring elongation, m (0 when not touching)
-  double eta_n = 0.0;   // normal dashpot for this pair, N·s/m
-  double eta_s = 0.0;   // tangential dashpot, N·s/m
-  double drag = 0.0;    // CD a rho_w / 2 for this pair (0 when dry), kg/m^2... per unit depth: kg/m^2·m
+  ContactState contact;
 };
 
-// A candidate particle-wall-segment contact and its history.
+// A candidate particle-wall-segment contact, with its coefficients and history.
 struct WallSlot {
   std::int32_t i = 0, seg = 0;
-  double shear = 0.0;
-  double eta_n = 0.0;
-  double eta_s = 0.0;
-  double drag = 0.0;
+  ContactState contact;
 };
 
 // The canonical order of the slot lists (by particle, then partner): what makes force accumulation, and so

@@ -56,9 +56,7 @@ std::string wedge_json(const Wedge& w = {}) {
 
 std::unique_ptr<Simulation> resume(const Checkpoint& c) {
   const Scene scene = load_scene_text(wedge_json(), "test.json");
-  auto sim = std::make_unique<Simulation>(ModelTerms::from_scene(scene), build_wall_segments(scene.walls),
-                                          std::vector<std::uint8_t>{}, checkpoint_state(c, scene.density),
-                                          c.time_origin, c.steps);
+  auto sim = make_simulation(scene, checkpoint_state(c, scene.density), c.time_origin, c.steps);
   sim->restore_history(c.pairs, c.walls);
   return sim;
 }
@@ -162,9 +160,7 @@ TEST(History, ARestartBeforeTheJointMakesTheSameHandover) {
   ASSERT_EQ(history_segments(*one_go), elements_above_joint(false));
 
   const Scene scene = load_scene_text(wedge_json(w), "test.json");
-  auto restarted = std::make_unique<Simulation>(ModelTerms::from_scene(scene), build_wall_segments(scene.walls),
-                                                std::vector<std::uint8_t>{}, one_go->state(), one_go->time_origin(),
-                                                one_go->steps());
+  auto restarted = make_simulation(scene, one_go->state(), one_go->time_origin(), one_go->steps());
   restarted->restore_history(one_go->pair_history(), one_go->wall_history());
   one_go = run_to(std::move(one_go), 2.0);
   restarted = run_to(std::move(restarted), 2.0);
