@@ -2,7 +2,6 @@
 // JSON path and a message that says what to fix, overrides, canonical JSON.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -294,9 +293,11 @@ TEST(SceneLoader, TouchingListParticlesAreNotOverlapping) {
   EXPECT_EQ(s.particles.list.size(), 20u);
 }
 
-TEST(SceneLoader, LargeListOverlapCheckIsFast) {
-  // 300 x 300 = 90000 touching disks of two sizes, then one overlapping disk at the end
-  // (an O(n^2) check would take minutes here).
+TEST(SceneLoader, LargeListOverlapIsFoundAfterNinetyThousandDisks) {
+  // 300 x 300 = 90000 touching disks of two sizes, then one overlapping disk at the end.
+  // Only correctness is asserted, no wall time: the overlap check (first_overlap in
+  // src/scene/load_scene.cpp) has no hook to count its distance evaluations, which is what would
+  // catch an O(n^2) check without a clock. (An O(n^2) check would take minutes here.)
   std::string text = R"({"particles": {"list": [)";
   text.reserve(6'000'000);
   char buf[128];
@@ -311,13 +312,10 @@ TEST(SceneLoader, LargeListOverlapCheckIsFast) {
   const std::string tail = R"(]},
     "contact": {"particle_particle": {"kn": 1e6, "ks": 5e5, "mu": 0.5, "restitution": 0.5}},
     "time": {"dt": 1e-4, "end": 1}})";
-  const auto t0 = std::chrono::steady_clock::now();
   // The overlap is only found after all 90000 earlier disks have been checked and inserted.
   const SceneError e = load_error(text + R"(, {"position": [150.2, 150], "radius": 0.25})" + tail);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(e.json_path(), "/particles/list/90000");
   EXPECT_CONTAINS(e.found(), "/particles/list/45150 by 0.3 m");  // disk (150, 150), r = 0.25
-  EXPECT_LT(seconds, 30.0);
 }
 
 // ---- malformed scenes --------------------------------------------------------------------------

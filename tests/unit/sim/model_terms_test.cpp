@@ -1,0 +1,137 @@
+// The model a scene asks for (src/sim/model_terms.h): the laws of the two interaction classes, the drag
+// classes, and the critical time step, checked against its closed form and against the engine itself
+// (a disk on a floor is stable just below the critical step and blows up just above it).
+#include "sim/model_terms.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "app/scene_plan.h"
+#include "model/contact_law.h"
+#include "scene/load_scene.h"
+#include "sim/simulation.h"
+
+namespace debrisbox {
+namespace {
+
+Scene scene(const std::string& contact, const std::string& extra = "") {
+  return load_scene_text(R"({
+    "particles": {"list": [{"position": [0, 1], "radius": 0.1}]},
+    "geometry": {"walls": [{"name": "floor", "points": [[-5, 0], [5, 0]], "element_length": 10}]},
+    "contact": )" + contact + extra + R"(,
+    "time": {"dt": 1e-4, "end": 1}})",
+                         "terms.json");
+}
+
+const std::string kMixed = R"({
+    "particle_particle": {"kn": 1e6, "ks": 5e5, "mu": 0.5, "eta_n": 400, "eta_s": 30},
+    "particle_wall": {"kn": 2e6, "ks": 1e6, "mu": 0.3, "restitution": 0.5}})";
+
+TEST(ModelTerms, LawsAreTheScenesClasses) {
+  const ModelTerms t = ModelTerms::from_scene(scene(kMixed, R"(, "gravity": [1, -9])"));
+  EXPECT_EQ(t.particle_particle.law.kn, 1e6);
+  EXPECT_EQ(t.particle_particle.law.ks, 5e5);
+  EXPECT_EQ(t.particle_particle.law.mu, 0.5);
+  EXPECT_FALSE(t.particle_particle.from_restitution);
+  EXPECT_EQ(t.particle_particle.eta_n, 400.0);
+  EXPECT_EQ(t.particle_particle.eta_s, 30.0);
+  EXPECT_EQ(t.particle_wall.law.kn, 2e6);
+  EXPECT_EQ(t.particle_wall.law.mu, 0.3);
+  EXPECT_TRUE(t.particle_wall.from_restitution);
+  EXPECT_NEAR(t.particle_wall.zeta, 0.2154537619662468, 1e-15);  // e = 0.5
+  EXPECT_EQ(t.gravity.x, 1.0);
+  EXPECT_EQ(t.gravity.y, -9.0);
+  EXPECT_EQ(t.dt, 1e-4);
+  EXPECT_FALSE(t.water.has_value());
+  EXPECT_FALSE(t.damping.has_value());
+  EXPECT_EQ(t.half_drag_factor(0.2), 0.0);  // dry: no drag at all
+}
+
+TEST(ModelTerms, DragClassIsTheFirstWhoseBoundExceedsTheRadius) {
+  const ModelTerms t = ModelTerms::from_scene(scene(kMixed, R"(, "water": {"density": 1000,
+      "drag_coefficients": [{"below_radius": 0.1, "cd": 2.0}, {"below_radius": 0.3, "cd": 1.2}, {"cd": 0.8}]})"));
+  ASSERT_TRUE(t.water.has_value());
+  EXPECT_EQ(t.drag_coefficient(0.05), 2.0);
+  EXPECT_EQ(t.drag_coefficient(0.1), 1.2);  // "below": the bound itself belongs to the next class
+  EXPECT_EQ(t.drag_coefficient(0.2999), 1.2);
+  EXPECT_EQ(t.drag_coefficient(0.3), 0.8);
+  EXPECT_EQ(t.drag_coefficient(50.0), 0.8);
+  // CD a rho_w / 2 with a = 2r: 2.0 * 0.1 * 1000 / 2 = 100 for r = 0.05; 0.8 * 1.0 * 1000 / 2 = 400 for r = 0.5.
+  EXPECT_NEAR(t.half_drag_factor(0.05), 100.0, 1e-12);
+  EXPECT_NEAR(t.half_drag_factor(0.5), 400.0, 1e-12);
+  EXPECT_NEAR(t.half_drag_factor(0.2), 0.5 * 1.2 * 0.4 * 1000.0, 1e-12);
+}
+
+TEST(StepLimit, UndampedIsTwiceRootOfMassOverStiffness) {
+  const std::string undamped = R"({
+    "particle_particle": {"kn": 1e6, "ks": 5e5, "mu": 0.5, "eta_n": 0, "eta_s": 0},
+    "particle_wall": {"kn": 2e6, "ks": 1e6, "mu": 0.3, "eta_n": 0, "eta_s": 0}})";
+  const StepLimit l = step_limit(ModelTerms::from_scene(scene(undamped)), 2.0);
+  EXPECT_EQ(l.m_min, 2.0);
+  EXPECT_EQ(l.k_max, 2e6);  // the stiffest spring of either class
+  EXPECT_EQ(l.zeta_max, 0.0);
+  EXPECT_NEAR(l.critical, 2e-3, 1e-15);  // 2 sqrt(2 / 2e6)
+  EXPECT_EQ(l.safe_fraction, 0.2);
+  EXPECT_NEAR(l.allowed(), 4e-4, 1e-16);
+  // A tangential spring stiffer than every normal one is the stiffest: 2 sqrt(2 / 8e6) = 1e-3.
+  const std::string stiff_shear = R"({
+    "particle_particle": {"kn": 1e6, "ks": 8e6, "mu": 0.5, "eta_n": 0, "eta_s": 0},
+    "particle_wall": {"kn": 2e6, "ks": 1e6, "mu": 0.3, "eta_n": 0, "eta_s": 0}})";
+  EXPECT_NEAR(step_limit(ModelTerms::from_scene(scene(stiff_shear)), 2.0).critical, 1e-3, 1e-15);
+}
+
+TEST(StepLimit, DampingLowersItByTheCentralDifferenceFactor) {
+  // Particle-particle: eta_n = 400 on kn = 1e6 at m = 2 kg is zeta = 400 / (2 sqrt(2e6)) = 0.1414;
+  // particle-wall: e = 0.5, zeta = 0.2155, the larger. critical = 2e-3 (sqrt(1 + z^2) - z) = 1.61499e-3.
+  const StepLimit l = step_limit(ModelTerms::from_scene(scene(kMixed)), 2.0);
+  EXPECT_NEAR(l.zeta_max, 0.2154537619662468, 1e-15);
+  EXPECT_NEAR(l.critical, 0.0016149862402159857, 1e-15);
+  // A heavier dashpot on the particle-particle class takes over: eta_n = 2000, zeta = 1/sqrt(2),
+  // critical = 2e-3 (sqrt(3/2) - 1/sqrt(2)) = 1.035276e-3.
+  const std::string heavy = R"({
+    "particle_particle": {"kn": 1e6, "ks": 5e5, "mu": 0.5, "eta_n": 2000, "eta_s": 0},
+    "particle_wall": {"kn": 2e6, "ks": 1e6, "mu": 0.3, "restitution": 0.5}})";
+  const StepLimit h = step_limit(ModelTerms::from_scene(scene(heavy)), 2.0);
+  EXPECT_NEAR(h.zeta_max, 1.0 / std::sqrt(2.0), 1e-15);
+  EXPECT_NEAR(h.critical, 0.001035276180410083, 1e-15);
+  // The damping ratio of a dashpot falls with the mass it acts on: at m_min = 8 kg, 2000 / (2 sqrt(8e6)).
+  EXPECT_NEAR(step_limit(ModelTerms::from_scene(scene(heavy)), 8.0).zeta_max, 1.0 / std::sqrt(8.0), 1e-15);
+}
+
+// Largest |y - y_eq| over steps [40, 60) of a disk resting on the floor, started 10 nm above its
+// equilibrium, with dt = factor * the critical step of its own mass.
+double late_amplitude(double factor) {
+  Scene s = scene(R"({
+    "particle_particle": {"kn": 1e6, "ks": 5e5, "mu": 0.5, "restitution": 0.5},
+    "particle_wall": {"kn": 1e6, "ks": 5e5, "mu": 0.5, "restitution": 0.5}})");
+  ParticleState state = initial_state(s);
+  const double m = state.mass[0], r = state.radius[0];
+  const StepLimit limit = step_limit(ModelTerms::from_scene(s), m);
+  s.time.dt = factor * limit.critical;
+  const double y_eq = r - m * 9.81 / 1e6;  // static overlap m g / kn
+  constexpr double kA0 = 1e-8;
+  state.y[0] = y_eq + kA0;
+  auto sim = make_simulation(s, state);
+  double late = 0.0;
+  for (int k = 0; k < 60; ++k) {
+    sim->step();
+    if (k >= 40) late = std::max(late, std::abs(sim->state().y[0] - y_eq));
+  }
+  return late / kA0;
+}
+
+TEST(StepLimit, IsTheEnginesStabilityLimitForADampedContact) {
+  // The central-difference eigenvalues at zeta = 0.2155: modulus 0.57 per step at 0.97 of the limit
+  // (decay), 1.17 per step at 1.02 (growth by ~500 in 40 steps). The amplitude (10 nm against a static
+  // overlap of 0.77 mm) stays far inside the linear range, so the no-tension clip never acts.
+  EXPECT_LT(late_amplitude(0.97), 1e-3);
+  EXPECT_LT(late_amplitude(0.995), 1.0);
+  EXPECT_GT(late_amplitude(1.02), 100.0);
+}
+
+}  // namespace
+}  // namespace debrisbox
