@@ -133,7 +133,11 @@ void FrameWorker::finish() {
   if (error) std::rethrow_exception(error);
 }
 
-void FrameWorker::run() {
+FrameWorker::Outputs::Outputs() = default;
+FrameWorker::Outputs::~Outputs() = default;
+
+// Names the thread and gives it its CPUs and priority.
+void FrameWorker::enter_worker_thread() {
   pthread_setname_np(pthread_self(), "frames");  // as top and perf show it
   // The thread started on the creator's CPU (threads inherit their creator's); it and all it starts move
   // to the others.
@@ -141,67 +145,82 @@ void FrameWorker::run() {
   // Linux keeps a niceness per thread (setpriority with this thread's id changes only this thread); a
   // failure (e.g. a lower niceness without the right) leaves the priority as it was.
   if (options_.nice != 0) ::setpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()), options_.nice);
+}
+
+FrameWorker::Next FrameWorker::take(FrameSnapshot& snap) {
+  {
+    std::unique_lock lock(mutex_);
+    not_empty_.wait(lock, [&] { return !queue_.empty() || closing_; });
+    if (abandon_) return Next::abandoned;
+    if (queue_.empty()) return Next::drained;  // closing and drained
+    snap = std::move(queue_.front());
+    queue_.pop_front();
+  }
+  not_full_.notify_one();
+  return Next::frame;
+}
+
+// Draws frame `index`, writes its PNG, hands it to after_frame and the video. The renderer and the encoder
+// are made at the first frame, whose view fixes the size.
+void FrameWorker::write_frame(const FrameSnapshot& snap, int index, Outputs& out) {
+  auto t0 = std::chrono::steady_clock::now();
+  const View view = choose_view_(snap);
+  if (!out.renderer) {
+    out.renderer = std::make_unique<FrameRenderer>(view.width_px, view.height_px, options_.supersample);
+    std::filesystem::create_directories(output_dir_ / "frames");
+    if (!video_path_.empty()) {
+      out.video = std::make_unique<VideoEncoder>(video_path_, view.width_px, view.height_px, fps_,
+                                                 options_.x264_preset, options_.x264_threads);
+    }
+  }
+  const std::vector<std::uint8_t>& rgb = out.renderer->draw(snap, view, style_);
+  const double t_render = seconds_since(t0);
+
+  t0 = std::chrono::steady_clock::now();
+  // Renamed into place at once, made durable all together at the end (see write_png).
+  write_png(frame_path(options_.first_index + index), view.width_px, view.height_px, rgb, options_.fast_png, false);
+  const double t_png = seconds_since(t0);
+
+  if (options_.after_frame) options_.after_frame(snap);
+  t0 = std::chrono::steady_clock::now();
+  if (out.video) out.video->add_frame(rgb);
+  const double t_video = seconds_since(t0);
+  std::lock_guard lock(mutex_);
+  stats_.frames = index + 1;
+  stats_.render_seconds += t_render;
+  stats_.png_seconds += t_png;
+  stats_.video_seconds += t_video;
+  idle_.notify_all();
+}
+
+// The end of the stream: the video closed, the frames made durable together.
+void FrameWorker::close_outputs(Outputs& out, int written) {
+  if (out.video) {
+    const auto t0 = std::chrono::steady_clock::now();
+    out.video->close();
+    std::lock_guard lock(mutex_);
+    stats_.video_seconds += seconds_since(t0);
+  }
+  if (written > 0) {
+    const auto t0 = std::chrono::steady_clock::now();
+    flush_file_system(output_dir_ / "frames");
+    std::lock_guard lock(mutex_);
+    stats_.png_seconds += seconds_since(t0);
+  }
+}
+
+void FrameWorker::run() {
+  enter_worker_thread();
   // Owned by this thread: the OSMesa context is made current here, and an encoder left without close()
   // (failure, abandon) removes its partial file when it goes out of scope.
-  std::unique_ptr<FrameRenderer> renderer;
-  std::unique_ptr<VideoEncoder> video;
+  Outputs out;
   int written = 0;
   try {
-    while (true) {
-      FrameSnapshot snap;
-      {
-        std::unique_lock lock(mutex_);
-        not_empty_.wait(lock, [&] { return !queue_.empty() || closing_; });
-        if (abandon_) return;
-        if (queue_.empty()) break;  // closing and drained
-        snap = std::move(queue_.front());
-        queue_.pop_front();
-      }
-      not_full_.notify_one();
-
-      auto t0 = std::chrono::steady_clock::now();
-      const View view = choose_view_(snap);
-      if (!renderer) {
-        renderer = std::make_unique<FrameRenderer>(view.width_px, view.height_px, options_.supersample);
-        std::filesystem::create_directories(output_dir_ / "frames");
-        if (!video_path_.empty()) {
-          video = std::make_unique<VideoEncoder>(video_path_, view.width_px, view.height_px, fps_,
-                                                 options_.x264_preset, options_.x264_threads);
-        }
-      }
-      const std::vector<std::uint8_t>& rgb = renderer->draw(snap, view, style_);
-      const double t_render = seconds_since(t0);
-
-      t0 = std::chrono::steady_clock::now();
-      // Renamed into place at once, made durable all together at the end (see write_png).
-      write_png(frame_path(options_.first_index + written), view.width_px, view.height_px, rgb, options_.fast_png,
-                false);
-      const double t_png = seconds_since(t0);
-
-      if (options_.after_frame) options_.after_frame(snap);
-      t0 = std::chrono::steady_clock::now();
-      if (video) video->add_frame(rgb);
-      const double t_video = seconds_since(t0);
-      ++written;
-      std::lock_guard lock(mutex_);
-      stats_.frames = written;
-      stats_.render_seconds += t_render;
-      stats_.png_seconds += t_png;
-      stats_.video_seconds += t_video;
-      idle_.notify_all();
-    }
-    if (video) {
-      const auto t0 = std::chrono::steady_clock::now();
-      video->close();
-      std::lock_guard lock(mutex_);
-      stats_.video_seconds += seconds_since(t0);
-    }
-    if (written > 0) {
-      const auto t0 = std::chrono::steady_clock::now();
-      flush_file_system(output_dir_ / "frames");
-      std::lock_guard lock(mutex_);
-      stats_.png_seconds += seconds_since(t0);
-    }
+    FrameSnapshot snap;
+    Next next;
+    while ((next = take(snap)) == Next::frame) write_frame(snap, written++, out);
+    if (next == Next::abandoned) return;
+    close_outputs(out, written);
   } catch (...) {
     std::lock_guard lock(mutex_);
     error_ = std::current_exception();

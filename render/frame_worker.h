@@ -12,6 +12,7 @@
 #include <exception>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -21,6 +22,8 @@
 #include "view.h"
 
 namespace debrisbox {
+
+class VideoEncoder;
 
 class FrameWorker {
  public:
@@ -88,7 +91,19 @@ class FrameWorker {
   // into the same folder leaves the old higher-numbered files.
 
  private:
+  // What the worker thread writes to, made at its first frame.
+  struct Outputs {
+    std::unique_ptr<FrameRenderer> renderer;
+    std::unique_ptr<VideoEncoder> video;
+    Outputs();
+    ~Outputs();
+  };
+  enum class Next { frame, drained, abandoned };
   void run();
+  void enter_worker_thread();
+  Next take(FrameSnapshot& snap);
+  void write_frame(const FrameSnapshot& snap, int index, Outputs& out);
+  void close_outputs(Outputs& out, int written);
 
   std::filesystem::path output_dir_, video_path_;
   double fps_;

@@ -1,16 +1,12 @@
 #include "radius_classes.h"
 
-#include <cstdio>
+#include "common/format.h"
 
 namespace debrisbox {
 namespace {
 
 // Radii as people write them: "0.5", "0.75", "1.5" (no trailing zeros).
-std::string metres(double r) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g m", r);
-  return buf;
-}
+std::string metres(double r) { return format_double(r, "%g") + " m"; }
 
 }  // namespace
 

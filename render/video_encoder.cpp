@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -18,6 +17,7 @@
 
 extern char** environ;
 
+#include "common/format.h"
 #include "yuv420.h"
 
 namespace debrisbox {
@@ -51,16 +51,6 @@ class SigpipeBlock {
   sigset_t pipe_, old_;
   bool was_pending_ = false;
 };
-
-std::string format_fps(double fps) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", fps);
-  return buf;
-}
-
-}  // namespace
-
-namespace {
 
 // The executable `name` on PATH, or empty.
 std::string find_on_path(const std::string& name) {
@@ -104,6 +94,21 @@ int start_ffmpeg(const std::string& exe, char* const* argv, int input, const cha
   return 0;
 }
 
+// ffmpeg's command line: I420 frames on stdin (yuv420.h), BT.709 at limited range, and the stream tagged so.
+std::vector<std::string> ffmpeg_arguments(int width, int height, double fps, const std::string& preset, int threads,
+                                          const std::string& output) {
+  const std::string size = std::to_string(width) + "x" + std::to_string(height);
+  std::vector<std::string> args = {"ffmpeg", "-y", "-loglevel", "error", "-f", "rawvideo", "-pixel_format",
+                                   "yuv420p", "-video_size", size, "-framerate", format_double(fps, "%.6g"), "-i", "-",
+                                   "-c:v", "libx264"};
+  if (!preset.empty()) args.insert(args.end(), {"-preset", preset});
+  if (threads > 0) args.insert(args.end(), {"-threads", std::to_string(threads)});
+  // -f mp4: the format must not depend on the file name's extension.
+  args.insert(args.end(), {"-pix_fmt", "yuv420p", "-colorspace", "bt709", "-color_primaries", "bt709", "-color_trc",
+                           "bt709", "-color_range", "tv", "-movflags", "+faststart", "-f", "mp4", output});
+  return args;
+}
+
 }  // namespace
 
 bool VideoEncoder::on_path(const std::string& name) { return !find_on_path(name).empty(); }
@@ -131,16 +136,7 @@ VideoEncoder::VideoEncoder(std::filesystem::path output, int width, int height, 
   temp_ = dir / ("." + output_.filename().string() + ".tmp." + pid);
   log_ = dir / ("." + output_.filename().string() + ".log.tmp." + pid);
 
-  const std::string size = std::to_string(width) + "x" + std::to_string(height);
-  // The frames arrive as I420 (yuv420.h), BT.709 at limited range, and the stream is tagged so.
-  std::vector<std::string> args = {"ffmpeg", "-y", "-loglevel", "error", "-f", "rawvideo", "-pixel_format",
-                                   "yuv420p", "-video_size", size, "-framerate", format_fps(fps), "-i", "-",
-                                   "-c:v", "libx264"};
-  if (!preset.empty()) args.insert(args.end(), {"-preset", preset});
-  if (threads > 0) args.insert(args.end(), {"-threads", std::to_string(threads)});
-  // -f mp4: the format must not depend on the file name's extension.
-  args.insert(args.end(), {"-pix_fmt", "yuv420p", "-colorspace", "bt709", "-color_primaries", "bt709", "-color_trc",
-                           "bt709", "-color_range", "tv", "-movflags", "+faststart", "-f", "mp4", temp_.string()});
+  std::vector<std::string> args = ffmpeg_arguments(width, height, fps, preset, threads, temp_.string());
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
