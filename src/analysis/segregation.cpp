@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "common/line_fit.h"
+
 namespace debrisbox {
 
 namespace {
@@ -107,25 +109,15 @@ HeadRadii head_radii(const ParticleState& state, Vec2d d, int n) {
   std::sort(head.begin(), head.end());
   HeadRadii out;
   if (head.empty()) return out;
-  double sx = 0.0, sy = 0.0;
   for (const auto& [k, r] : head) {
     out.rank.push_back(k);
     out.radius.push_back(r);
-    sx += k;
-    sy += r;
   }
-  const double m = static_cast<double>(head.size());
-  const double x_mean = sx / m, y_mean = sy / m;
-  out.mean_radius = y_mean;
-  // Centred sums: the ranks run to ~100 and radii are ~0.1 m, so the raw normal equations would
-  // lose digits to cancellation for no reason.
-  double sxx = 0.0, sxy = 0.0;
-  for (const auto& [k, r] : head) {
-    sxx += (k - x_mean) * (k - x_mean);
-    sxy += (k - x_mean) * (r - y_mean);
-  }
-  out.slope = sxx > 0.0 ? sxy / sxx : 0.0;
-  out.intercept = y_mean - out.slope * x_mean;
+  const std::vector<double> x(out.rank.begin(), out.rank.end());
+  const LineFit fit = fit_line(x, out.radius);
+  out.mean_radius = fit.mean_y;
+  out.slope = fit.slope;
+  out.intercept = fit.intercept;
   return out;
 }
 

@@ -24,18 +24,17 @@
 //   comparison_mean_velocity   mean flow velocity of both runs (Fig. 12)
 //   comparison_head_radii      initial and both final regression lines (Fig. 31)
 //   comparison_scattering      isolated particles vs time (flow_metrics.csv)
+//
+// plot_run is in plots/run_figures.cpp, plot_comparison in plots/comparison_figures.cpp; what both read
+// from a run folder is plots/figure_inputs.h, the drawing itself plots/gnuplot.h.
 #pragma once
 
 #include <string>
 #include <vector>
 
-namespace debrisbox {
+#include "plots/gnuplot.h"  // PlotResult
 
-struct PlotResult {
-  std::string name;    // figure name, e.g. "mean_velocity"
-  std::string png;     // path of the PNG
-  std::string script;  // path of the gnuplot script that drew it
-};
+namespace debrisbox {
 
 // Writes <run_dir>/plots/<name>.gp and <name>.png for every figure whose inputs exist in the run
 // (none, and no plots folder, when there are none). std::runtime_error when run_dir is not a
@@ -47,13 +46,5 @@ std::vector<PlotResult> plot_run(const std::string& run_dir, int width = 900, in
 // CSVs by paths relative to that folder. Errors as for plot_run.
 std::vector<PlotResult> plot_comparison(const std::string& run_a, const std::string& run_b,
                                         const std::string& out_dir, int width = 900, int height = 600);
-
-// The step every figure goes through: writes <plots_dir>/<name>.gp (atomically) as the terminal,
-// output and datafile settings followed by `body`, runs gnuplot on it from plots_dir, and puts the
-// PNG in place only once gnuplot has succeeded, so a failed plot leaves any earlier PNG untouched
-// and no partial one. On failure the .gp is kept for debugging and std::runtime_error carries its
-// path and gnuplot's messages.
-PlotResult render_gnuplot(const std::string& plots_dir, const std::string& name, const std::string& body,
-                          int width, int height);
 
 }  // namespace debrisbox

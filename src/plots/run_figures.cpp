@@ -1,0 +1,390 @@
+// The figures of one run (plot_run in plots/plot_figures.h).
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "plots/figure_inputs.h"
+#include "plots/gnuplot.h"
+#include "plots/plot_figures.h"
+
+namespace debrisbox {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using gnuplot::number;
+using gnuplot::quote;
+using gnuplot::top_left_key;
+
+std::optional<GnuplotFigure> mean_velocity_figure(const RunFolder& run, int height) {
+  const std::optional<CsvTable> t = read_if_present(run.dir / "mean_velocity.csv");
+  if (!t || !any_value(*t, "mean_flow_velocity_m_per_s")) return std::nullopt;
+  t->index("time_s");
+  const bool head = t->has("head_sample_mean_velocity_m_per_s") &&
+                    any_value(*t, "head_sample_mean_velocity_m_per_s", "head_sample_count");
+  const std::string fig = run.deposition ? "Fig. 24" : "Fig. 12";
+  std::string b;
+  b += "# " + fig + ": mean flow velocity" + (head ? " and head-sample mean velocity" : "") +
+       " vs time, from mean_velocity.csv\n";
+  b += "data = " + quote("../mean_velocity.csv") + "\n";
+  b += "set title " + quote(fig + " - mean flow velocity" + (head ? " and head-sample mean velocity" : "") +
+                           " vs time (" + run.scene + ")") + "\n";
+  b += "set xlabel 'time t (s)'\n";
+  b += "set ylabel 'mean flow velocity (m/s)'\n";
+  b += top_left_key(head ? 2 : 1, height);
+  b += "plot data using 'time_s':'mean_flow_velocity_m_per_s' with lines lw 2 lc rgb '#0044aa' title "
+       "'mean flow velocity, whole flow'";
+  if (head) {
+    // Rows without a head sample (before the head reaches the sampling window) are not zeros.
+    b += ", \\\n     data using 'time_s':(column('head_sample_count') > 0 ? "
+         "column('head_sample_mean_velocity_m_per_s') : NaN) with linespoints lw 2 pt 7 ps 0.4 "
+         "lc rgb '#cc3311' title 'head-sample mean velocity'";
+  }
+  b += "\n";
+  return GnuplotFigure{"mean_velocity", b};
+}
+
+// ---------------------------------------------------------------------------------------------
+// Velocity profiles
+
+struct ProfileFit {
+  double surface_velocity = NAN;  // u_s, m/s
+  double depth = NAN;             // h, m
+};
+using ProfileFits = std::vector<std::pair<double, ProfileFit>>;  // by time, s
+
+// Profile times in file order, keeping only those with an occupied layer.
+std::vector<double> profile_times(const CsvTable& t) {
+  const std::vector<double> time = t.values("time_s");
+  const std::vector<double> u = t.values("u_mean_m_per_s");
+  const std::vector<double> count = t.values("count");
+  t.index("z_mid_m");
+  std::vector<double> times;
+  for (std::size_t i = 0; i < time.size(); ++i) {
+    if (!std::isfinite(time[i]) || !(count[i] > 0) || !std::isfinite(u[i])) continue;
+    if (std::none_of(times.begin(), times.end(), [&](double s) { return std::abs(s - time[i]) < 1e-6; })) {
+      times.push_back(time[i]);
+    }
+  }
+  return times;
+}
+
+// The Takahashi fits from profile_fits.csv, else from the summary.
+ProfileFits profile_fits(const RunFolder& run) {
+  ProfileFits fits;
+  if (const std::optional<CsvTable> f = read_if_present(run.dir / "profile_fits.csv")) {
+    const std::vector<double> ft = f->values("time_s");
+    const std::vector<double> us = f->values("surface_velocity_m_per_s");
+    const std::vector<double> h = f->values("depth_m");
+    for (std::size_t i = 0; i < ft.size(); ++i) fits.push_back({ft[i], {us[i], h[i]}});
+  } else if (const nlohmann::json* p = json_at(run.summary, {"analysis", "profiles"}); p && p->is_array()) {
+    for (const nlohmann::json& e : *p) {
+      fits.push_back({number_at(e, {"time"}),
+                      {number_at(e, {"surface_velocity_m_per_s"}), number_at(e, {"depth_m"})}});
+    }
+  }
+  return fits;
+}
+
+std::optional<ProfileFit> fit_at(const ProfileFits& fits, double when) {
+  for (const auto& [ft, fit] : fits) {
+    if (std::abs(ft - when) < 1e-6 && std::isfinite(fit.surface_velocity) && fit.depth > 0) return fit;
+  }
+  return std::nullopt;
+}
+
+// "t1 = ...; us1 = ...; h1 = ..." per profile time.
+std::string profile_variables(const std::vector<double>& times, const ProfileFits& fits) {
+  std::string b;
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    const std::string i = std::to_string(k + 1);
+    b += "t" + i + " = " + number(times[k]);
+    if (const std::optional<ProfileFit> fit = fit_at(fits, times[k])) {
+      b += "; us" + i + " = " + number(fit->surface_velocity) + "; h" + i + " = " + number(fit->depth) +
+           "  # s, m/s, m";
+    } else {
+      b += "  # s (no Takahashi fit at this time)";
+    }
+    b += "\n";
+  }
+  return b;
+}
+
+// The points of each time and, where there is a fit, its line.
+std::string profile_plot(const std::vector<double>& times, const ProfileFits& fits, bool any_fit) {
+  std::string b = "plot ";
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    const std::string i = std::to_string(k + 1);
+    const std::string lt = " lt " + i;
+    const bool fitted = fit_at(fits, times[k]).has_value();
+    if (k > 0) b += ", \\\n     ";
+    b += "data using (abs(column('time_s') - t" + i +
+         ") < 1e-6 && column('count') > 0 ? column('u_mean_m_per_s') : NaN):'z_mid_m' with points" + lt +
+         " pt 7 ps 1.1 title ";
+    b += fitted ? "sprintf('t = %g s  (u_s = %.1f m/s, h = %.2f m)', t" + i + ", us" + i + ", h" + i + ")"
+                : "sprintf('t = %g s', t" + i + ")";
+    if (fitted) {
+      b += ", \\\n     [z=0:h" + i + "] '+' using (takahashi(z, us" + i + ", h" + i + ")):(z) with lines" + lt +
+           " lw 2 notitle";
+    }
+  }
+  if (any_fit) b += ", \\\n     keyentry with lines lc 'black' lw 2 title 'lines: Takahashi fit'";
+  return b + "\n";
+}
+
+std::optional<GnuplotFigure> velocity_profiles_figure(const RunFolder& run, int height) {
+  const std::optional<CsvTable> t = read_if_present(run.dir / "velocity_profiles.csv");
+  if (!t) return std::nullopt;
+  const std::vector<double> times = profile_times(*t);
+  if (times.empty()) return std::nullopt;
+  const ProfileFits fits = profile_fits(run);
+  const bool any_fit =
+      std::any_of(times.begin(), times.end(), [&](double when) { return fit_at(fits, when).has_value(); });
+
+  const std::string fig = run.deposition ? "Figs 22, 23" : "Figs 5, 6";
+  std::string b;
+  b += "# " + fig + ": flow velocity vs height above the bed at each profile time (points, from\n";
+  b += "# velocity_profiles.csv, occupied layers only) and the fitted Takahashi profile (lines)\n";
+  b += "#   u(z) = u_s (1 - (1 - z/h)^1.5), u_s and h per time from profile_fits.csv.\n";
+  b += "data = " + quote("../velocity_profiles.csv") + "\n";
+  b += "takahashi(z, us, h) = us * (1 - (1 - z/h)**1.5)\n";
+  b += profile_variables(times, fits);
+  b += "set title " + quote(fig + " - velocity vs height above the bed with Takahashi fits (" + run.scene + ")") +
+       "\n";
+  b += "set xlabel 'flow velocity u (m/s)'\n";
+  b += "set ylabel 'height above the bed z (m)'\n";
+  b += "set yrange [0:*]\n";
+  b += "set samples 200\n";
+  b += top_left_key(static_cast<int>(times.size()) + (any_fit ? 1 : 0), height);
+  b += profile_plot(times, fits, any_fit);
+  return GnuplotFigure{"velocity_profiles", b};
+}
+
+// ---------------------------------------------------------------------------------------------
+// Walls
+
+// wall_<name>.csv (totals) and wall_<name>_runup.csv, told apart by their headers rather than by
+// the file name, which a wall's own name could make ambiguous.
+struct WallFiles {
+  fs::path totals;
+  fs::path runup;
+};
+
+std::map<std::string, WallFiles> wall_files(const fs::path& dir) {
+  std::map<std::string, WallFiles> walls;
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string f = e.path().filename().string();
+    if (f.rfind("wall_", 0) == 0 && e.path().extension() == ".csv") files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());
+  for (const fs::path& p : files) {
+    const std::string stem = p.stem().string().substr(5);
+    const std::vector<std::string> cols = read_csv_columns(p);
+    auto has = [&](const char* c) { return std::find(cols.begin(), cols.end(), c) != cols.end(); };
+    if (has("normal_force_mean_N_per_m")) {
+      walls[stem].totals = p;
+    } else if (has("max_runup_m") && stem.size() > 6 && stem.ends_with("_runup")) {
+      walls[stem.substr(0, stem.size() - 6)].runup = p;
+    }
+  }
+  return walls;
+}
+
+GnuplotFigure wall_force_figure(const RunFolder& run, const std::string& wall, const fs::path& totals) {
+  const double design =
+      number_at(run.summary, {"analysis", "wall_design_estimates", wall.c_str(), "design_force_N_per_m"});
+  std::string b;
+  b += "# Fig. 17: total normal force on wall " + wall + " per unit width, mean and peak over each\n";
+  b += "# output interval, from " + totals.filename().string() + "; forces shown in MN/m.\n";
+  b += "data = " + quote("../" + totals.filename().string()) + "\n";
+  if (std::isfinite(design)) {
+    b += "F_design = " + number(design / 1e6) + "  # MN/m: summary.json analysis.wall_design_estimates." + wall +
+         ".design_force_N_per_m / 1e6\n";
+  }
+  b += "set title " + quote("Fig. 17 - total normal force on wall " + wall + " vs time (" + run.scene + ")") + "\n";
+  b += "set xlabel 'time t (s)'\n";
+  b += "set ylabel 'total normal force per unit width (MN/m)'\n";
+  // Below: inside, the key would sit on the design line, which runs along the top.
+  b += "set key below Left reverse\n";
+  if (std::isfinite(design)) {
+    b += "set label 1 sprintf('design estimate F = %.2f MN/m', F_design) at graph 0.98, first F_design "
+         "right offset 0,0.8 front\n";
+  }
+  b += "plot data using 'time_s':(column('normal_force_peak_N_per_m') / 1e6) with lines lw 1 "
+       "lc rgb '#ee7733' title 'peak per interval', \\\n"
+       "     data using 'time_s':(column('normal_force_mean_N_per_m') / 1e6) with lines lw 2 "
+       "lc rgb '#0044aa' title 'mean per interval'";
+  if (std::isfinite(design)) {
+    b += ", \\\n     F_design with lines dt 2 lw 2 lc 'black' "
+         "title 'design estimate F = alpha rho v^2 h'";
+  }
+  b += "\n";
+  return {"wall_force_" + wall, b};
+}
+
+GnuplotFigure wall_moment_figure(const RunFolder& run, const std::string& wall, const fs::path& totals,
+                                 int height) {
+  std::string m;
+  m += "# Fig. 18: base moment of wall " + wall + " per unit width, mean and peak over each output\n";
+  m += "# interval, from " + totals.filename().string() + "; moments shown in MN m/m.\n";
+  m += "data = " + quote("../" + totals.filename().string()) + "\n";
+  m += "set title " + quote("Fig. 18 - base moment on wall " + wall + " vs time (" + run.scene + ")") + "\n";
+  m += "set xlabel 'time t (s)'\n";
+  m += "set ylabel 'base moment per unit width (MN·m/m)'\n";
+  m += top_left_key(2, height);
+  m += "plot data using 'time_s':(column('moment_peak_Nm_per_m') / 1e6) with lines lw 1 "
+       "lc rgb '#ee7733' title 'peak per interval', \\\n"
+       "     data using 'time_s':(column('moment_mean_Nm_per_m') / 1e6) with lines lw 2 "
+       "lc rgb '#0044aa' title 'mean per interval'\n";
+  return {"wall_moment_" + wall, m};
+}
+
+GnuplotFigure wall_runup_figure(const RunFolder& run, const std::string& wall, const fs::path& runup,
+                                int height) {
+  std::string b;
+  b += "# Highest particle in contact with wall " + wall + ", measured along the wall, from\n";
+  b += "# " + runup.filename().string() + ".\n";
+  b += "data = " + quote("../" + runup.filename().string()) + "\n";
+  b += "set title " + quote("run-up along wall " + wall + " vs time (" + run.scene + ")") + "\n";
+  b += "set xlabel 'time t (s)'\n";
+  b += "set ylabel 'max run-up height along the wall (m)'\n";
+  b += "set yrange [0:*]\n";
+  b += top_left_key(1, height);
+  b += "plot data using 'time_s':'max_runup_m' with lines lw 2 lc rgb '#0044aa' title 'max run-up'\n";
+  return {"wall_runup_" + wall, b};
+}
+
+// Per wall: force and moment (Figs 17, 18) when its totals have a value, run-up when it has one.
+std::vector<GnuplotFigure> wall_figures(const RunFolder& run, int height) {
+  std::vector<GnuplotFigure> out;
+  for (const auto& [wall, files] : wall_files(run.dir)) {
+    if (!files.totals.empty()) {
+      const CsvTable t = read_csv_table(files.totals);
+      for (const char* c : {"time_s", "moment_mean_Nm_per_m", "moment_peak_Nm_per_m"}) t.index(c);
+      if (any_value(t, "normal_force_mean_N_per_m") || any_value(t, "normal_force_peak_N_per_m")) {
+        out.push_back(wall_force_figure(run, wall, files.totals));
+        out.push_back(wall_moment_figure(run, wall, files.totals, height));
+      }
+    }
+    if (!files.runup.empty()) {
+      const CsvTable r = read_csv_table(files.runup);
+      r.index("time_s");
+      if (any_value(r, "max_runup_m")) out.push_back(wall_runup_figure(run, wall, files.runup, height));
+    }
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Segregation
+
+std::optional<GnuplotFigure> passes_figure(const RunFolder& run) {
+  const std::optional<CsvTable> t = read_if_present(run.dir / "passes_by_radius.csv");
+  if (!t || !any_value(*t, "mean_passes")) return std::nullopt;
+  t->index("radius_lo_m");
+  t->index("radius_hi_m");
+  std::string b;
+  b += "# Fig. 26: mean passes per class of initial radius, from passes_by_radius.csv. A particle's\n";
+  b += "# passes = particles it overtook - particles that overtook it; positive moved to the head.\n";
+  b += "# Labels: particles in the class.\n";
+  b += "data = " + quote("../passes_by_radius.csv") + "\n";
+  b += "mid(dummy) = (column('radius_lo_m') + column('radius_hi_m')) / 2  # m, class centre\n";
+  b += "set title " + quote("Fig. 26 - mean passes per radius class (" + run.scene + ")") + "\n";
+  b += "set xlabel 'initial particle radius (m)'\n";
+  b += "set ylabel 'mean passes (particles)'\n";
+  b += "set style fill solid 0.6 border -1\n";
+  b += "set xzeroaxis lt -1 lw 1\n";
+  b += "set offsets 0, 0, graph 0.15, graph 0.08  # room for the key and the class-size labels\n";
+  b += "set key top right Left reverse box opaque\n";
+  b += "plot data using (mid(0)):'mean_passes':"
+       "(column('radius_hi_m') - column('radius_lo_m')) with boxes lc rgb '#4477aa' "
+       "title 'mean passes per radius class (> 0: towards the head)', \\\n"
+       // The class sizes, above a bar that rises and below one that falls: a tall bar of a class
+       // of five boulders means less than a short one of two hundred grains.
+       "     data using (mid(0)):(column('mean_passes') >= 0 ? column('mean_passes') : NaN):"
+       "(sprintf('n=%d', column('count'))) with labels offset 0,0.7 font ',8' notitle, \\\n"
+       "     data using (mid(0)):(column('mean_passes') < 0 ? column('mean_passes') : NaN):"
+       "(sprintf('n=%d', column('count'))) with labels offset 0,-0.7 font ',8' notitle\n";
+  return GnuplotFigure{"passes", b};
+}
+
+// The plot command of head_radii: the points there are, and the lines that could be drawn.
+std::string head_radii_plot(bool initial, bool final, const LineFit& li, const LineFit& lf) {
+  std::vector<std::string> parts;
+  if (initial) {
+    parts.push_back("data using 'rank':'radius_initial_m' with points pt 6 ps 0.9 lc rgb '#777777' "
+                    "title 'initial'");
+  }
+  if (final) {
+    parts.push_back("data using 'rank':'radius_final_m' with points pt 7 ps 0.9 lc rgb '#cc3311' "
+                    "title 'final'");
+  }
+  if (drawable(li)) {
+    parts.push_back("a_initial + b_initial * x with lines dt 2 lw 2 lc rgb '#333333' title " +
+                    quote(head_line_title("initial fit", li)));
+  }
+  if (drawable(lf)) {
+    parts.push_back("a_final + b_final * x with lines lw 2 lc rgb '#cc3311' title " +
+                    quote(head_line_title("final fit", lf)));
+  }
+  std::string b = "plot ";
+  for (std::size_t k = 0; k < parts.size(); ++k) b += (k ? ", \\\n     " : "") + parts[k];
+  return b + "\n";
+}
+
+std::optional<GnuplotFigure> head_radii_figure(const RunFolder& run) {
+  const std::optional<CsvTable> t = read_if_present(run.dir / "head_radii.csv");
+  if (!t) return std::nullopt;
+  const bool initial = any_value(*t, "radius_initial_m");
+  const bool final = any_value(*t, "radius_final_m");
+  if (!initial && !final) return std::nullopt;
+  const LineFit li = initial ? head_line(run, *t, "initial", "radius_initial_m") : LineFit{};
+  const LineFit lf = final ? head_line(run, *t, "final", "radius_final_m") : LineFit{};
+  std::string b;
+  b += "# Figs 27-30: radius of the particles nearest the head vs their rank (1 = front), initially and\n";
+  b += "# finally, from head_radii.csv, with least-squares lines radius = a + b rank (a, b from summary.json\n";
+  b += "# analysis.segregation, else fitted to the CSV). b < 0: boulders concentrate in the head.\n";
+  b += "data = " + quote("../head_radii.csv") + "\n";
+  b += "n_head = " + number(max_rank(*t)) + "\n";
+  if (drawable(li)) {
+    b += "a_initial = " + number(li.intercept) + "; b_initial = " + number(li.slope) + "  # m, m per rank\n";
+  }
+  if (drawable(lf)) {
+    b += "a_final = " + number(lf.intercept) + "; b_final = " + number(lf.slope) + "  # m, m per rank\n";
+  }
+  b += "set title " + quote("Figs 27-30 - particle radius vs rank from the head (" + run.scene + ")") + "\n";
+  b += "set xlabel 'rank from the head (1 = front)'\n";
+  b += "set ylabel 'particle radius (m)'\n";
+  b += "set xrange [0:n_head + 1]\n";
+  b += "set key below Left reverse  # no box: gnuplot 5.4 draws a boxed key below over the x label\n";
+  b += head_radii_plot(initial, final, li, lf);
+  return GnuplotFigure{"head_radii", b};
+}
+
+}  // namespace
+
+std::vector<PlotResult> plot_run(const std::string& run_dir, int width, int height) {
+  check_plot_size(width, height);
+  const RunFolder run = load_run_folder(run_dir);
+  // Every input is read and checked before anything is drawn, so a broken run fails as a whole
+  // instead of leaving half of its figures redrawn.
+  std::vector<GnuplotFigure> figures;
+  auto add = [&](std::optional<GnuplotFigure> f) {
+    if (f) figures.push_back(std::move(*f));
+  };
+  add(mean_velocity_figure(run, height));
+  add(velocity_profiles_figure(run, height));
+  for (GnuplotFigure& f : wall_figures(run, height)) figures.push_back(std::move(f));
+  add(passes_figure(run));
+  add(head_radii_figure(run));
+  if (figures.empty()) return {};
+  return render_gnuplot_all(run.dir / "plots", figures, width, height);
+}
+
+}  // namespace debrisbox
