@@ -40,8 +40,8 @@ string(APPEND CMAKE_EXE_LINKER_FLAGS " -fsanitize=address,undefined")
 # A new source directory that these files come to depend on shows up as an undefined symbol at link time:
 # add it here.
 file(GLOB DEBRISBOX_FUZZ_SOURCES CONFIGURE_DEPENDS
-     ${CMAKE_SOURCE_DIR}/src/io/*.cpp ${CMAKE_SOURCE_DIR}/src/scene/*.cpp ${CMAKE_SOURCE_DIR}/src/model/*.cpp
-     ${CMAKE_SOURCE_DIR}/src/sim/*.cpp ${CMAKE_SOURCE_DIR}/src/world/*.cpp)
+     ${CMAKE_SOURCE_DIR}/src/common/*.cpp ${CMAKE_SOURCE_DIR}/src/io/*.cpp ${CMAKE_SOURCE_DIR}/src/scene/*.cpp
+     ${CMAKE_SOURCE_DIR}/src/model/*.cpp ${CMAKE_SOURCE_DIR}/src/sim/*.cpp ${CMAKE_SOURCE_DIR}/src/world/*.cpp)
 list(REMOVE_ITEM DEBRISBOX_FUZZ_SOURCES ${CMAKE_SOURCE_DIR}/src/io/atomic_file.cpp)  # debrisbox_files has it
 list(APPEND DEBRISBOX_FUZZ_SOURCES ${CMAKE_SOURCE_DIR}/src/app/snapshot_archive.cpp)
 add_library(debrisbox_fuzz_readers STATIC ${DEBRISBOX_FUZZ_SOURCES})

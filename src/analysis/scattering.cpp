@@ -5,7 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "analysis/neighbour_grid.h"
+#include "common/neighbour_grid.h"
 
 namespace debrisbox {
 
@@ -61,7 +61,7 @@ ScatterScan scan(const ParticleState& state, const Bed& bed) {
   // (3 r + r), so most searches end in the first ring.
   double cell = 4.0 * median_mobile_radius(state);
   if (!(cell > 0.0)) cell = r_max > 0.0 ? 4.0 * r_max : 1.0;
-  const NeighbourGrid grid(state, alive, cell);
+  const NeighbourGrid grid(state.x, state.y, alive, cell);
 
   for (int id : off_bed) {
     const auto i = static_cast<std::size_t>(id);

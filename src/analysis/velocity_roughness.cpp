@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "analysis/neighbour_grid.h"
+#include "common/neighbour_grid.h"
 #include "analysis/scattering.h"  // median_mobile_radius
 
 namespace debrisbox {
@@ -30,7 +30,7 @@ VelocityRoughness measure_velocity_roughness(const ParticleState& state,
   // 3 x 3 block. Zero radii (point particles) still need a positive cell.
   double cell = neighbour_factor * 2.0 * r_med;
   if (!(cell > 0.0)) cell = r_max > 0.0 ? neighbour_factor * 2.0 * r_max : 1.0;
-  const NeighbourGrid grid(state, mobile, cell);
+  const NeighbourGrid grid(state.x, state.y, mobile, cell);
 
   double deviation2_sum = 0.0;
   double speed_sum = 0.0;

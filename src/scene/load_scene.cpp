@@ -16,6 +16,8 @@
 #include <nlohmann/json.hpp>
 
 #include "scene/json_reader.h"
+#include "scene/list_overlap.h"
+#include "scene/scene_json.h"
 #include "scene/scene_error.h"
 
 namespace debrisbox {
@@ -32,228 +34,6 @@ constexpr const char* kNs = "N\u00b7s/m";    // N·s/m
 constexpr const char* kNms = "N\u00b7m\u00b7s";  // N·m·s
 
 std::string show_vec(Vec2d v) { return "[" + format_number(v.x) + ", " + format_number(v.y) + "]"; }
-
-// "[json.exception.parse_error.101] parse error at ..." -> "parse error at ..."
-std::string strip_exception_prefix(const std::string& what) {
-  if (what.rfind("[json.exception.", 0) == 0) {
-    const auto end = what.find("] ");
-    if (end != std::string::npos) return what.substr(end + 2);
-  }
-  return what;
-}
-
-// Line and column (both from 1) of byte offset `pos` in `text`.
-std::pair<std::size_t, std::size_t> line_column(const std::string& text, std::size_t pos) {
-  pos = std::min(pos, text.size());
-  std::size_t line = 1, line_start = 0;
-  for (std::size_t i = 0; i < pos; ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      line_start = i + 1;
-    }
-  }
-  return {line, pos - line_start + 1};
-}
-
-// Deeper nesting is refused (scenes nest 6 levels): nlohmann's dump() and copies recurse once per level, and
-// 100 000 nested arrays overflowed the stack (tests/fuzz/regressions/fuzz_scene_loader/).
-constexpr std::size_t kMaxDepth = 100;
-
-// SAX pass over the text that builds nothing: it rejects duplicate keys (nlohmann's DOM parser
-// silently keeps the last one) and nesting deeper than kMaxDepth, and reports syntax errors with their
-// position. Linear time (the DOM parser with a callback would be quadratic in the length of arrays of objects).
-class ValidatingSax : public json::json_sax_t {
- public:
-  // `base` is the JSON pointer of the text's root in the scene (for an override value).
-  ValidatingSax(const std::string& text, const std::string& file, std::string base = {})
-      : text_(text), file_(file), base_(std::move(base)) {}
-
-  bool null() override { return value(); }
-  bool boolean(bool) override { return value(); }
-  bool number_integer(json::number_integer_t) override { return value(); }
-  bool number_unsigned(json::number_unsigned_t) override { return value(); }
-  bool number_float(json::number_float_t, const json::string_t&) override { return value(); }
-  bool string(json::string_t&) override { return value(); }
-  bool binary(json::binary_t&) override { return value(); }
-  bool start_object(std::size_t) override {
-    check_depth();
-    stack_.push_back(Frame{true, {}, {}, 0});
-    return true;
-  }
-  bool key(json::string_t& k) override {
-    Frame& f = stack_.back();
-    if (!f.keys.insert(k).second) {
-      throw SceneError(file_, path(stack_.size() - 1) + "/" + JsonReader::escape_token(k),
-                       "each key at most once in an object", "a second " + json_quote(k));
-    }
-    f.key = k;
-    return true;
-  }
-  bool end_object() override { return end(); }
-  bool start_array(std::size_t) override {
-    check_depth();
-    stack_.push_back(Frame{false, {}, {}, 0});
-    return true;
-  }
-  bool end_array() override { return end(); }
-  bool parse_error(std::size_t position, const std::string& last_token, const json::exception& ex) override {
-    std::string found = strip_exception_prefix(ex.what());
-    if (found.find(" line ") == std::string::npos) {
-      // e.g. "number overflow parsing '1e400'": nlohmann gives the position after the token
-      const std::size_t start = position >= last_token.size() ? position - last_token.size() : 0;
-      const auto [line, column] = line_column(text_, start);
-      found += " at line " + std::to_string(line) + ", column " + std::to_string(column);
-    }
-    throw SceneError(file_, "", "valid JSON", found);
-  }
-
- private:
-  struct Frame {
-    bool is_object = false;
-    std::set<std::string> keys;
-    std::string key;        // current member (objects)
-    std::size_t index = 0;  // current element (arrays)
-  };
-  bool value() {
-    if (!stack_.empty() && !stack_.back().is_object) ++stack_.back().index;
-    return true;
-  }
-  void check_depth() const {
-    if (stack_.size() >= kMaxDepth) {
-      throw SceneError(file_, path(stack_.size()),
-                       "at most " + std::to_string(kMaxDepth) + " levels of nested arrays and objects", "deeper nesting");
-    }
-  }
-  bool end() {
-    stack_.pop_back();
-    return value();
-  }
-  std::string path(std::size_t depth) const {
-    std::string p = base_;
-    for (std::size_t i = 0; i < depth; ++i) {
-      p += "/" + (stack_[i].is_object ? JsonReader::escape_token(stack_[i].key) : std::to_string(stack_[i].index));
-    }
-    return p;
-  }
-  const std::string& text_;
-  const std::string& file_;
-  std::string base_;
-  std::vector<Frame> stack_;
-};
-
-json parse_json(const std::string& text, const std::string& file) {
-  ValidatingSax sax(text, file);
-  json::sax_parse(text, &sax);  // throws SceneError on any problem
-  try {
-    return json::parse(text);
-  } catch (const json::exception& e) {  // not expected after the SAX pass
-    throw SceneError(file, "", "valid JSON", strip_exception_prefix(e.what()));
-  }
-}
-
-// ---- overrides ---------------------------------------------------------------------------------
-
-// Splits a JSON pointer into unescaped reference tokens; nullopt when malformed.
-std::optional<std::vector<std::string>> pointer_tokens(const std::string& pointer) {
-  if (pointer.empty() || pointer[0] != '/') return std::nullopt;
-  std::vector<std::string> tokens;
-  std::string cur;
-  for (std::size_t i = 1; i <= pointer.size(); ++i) {
-    if (i == pointer.size() || pointer[i] == '/') {
-      tokens.push_back(cur);
-      cur.clear();
-    } else if (pointer[i] == '~') {
-      if (i + 1 >= pointer.size() || (pointer[i + 1] != '0' && pointer[i + 1] != '1')) return std::nullopt;
-      cur += pointer[i + 1] == '0' ? '~' : '/';
-      ++i;
-    } else {
-      cur += pointer[i];
-    }
-  }
-  return tokens;
-}
-
-std::optional<std::size_t> array_index(const std::string& token) {
-  if (token.empty() || token.size() > 18) return std::nullopt;
-  if (token.size() > 1 && token[0] == '0') return std::nullopt;
-  for (char c : token) {
-    if (c < '0' || c > '9') return std::nullopt;
-  }
-  return static_cast<std::size_t>(std::stoull(token));
-}
-
-std::string type_phrase(const json& v) {
-  switch (v.type()) {
-    case json::value_t::null:
-      return "null";
-    case json::value_t::boolean:
-      return "a boolean";
-    case json::value_t::string:
-      return "a string";
-    case json::value_t::array:
-      return "an array";
-    case json::value_t::object:
-      return "an object";
-    default:
-      return "a number";
-  }
-}
-
-void apply_override(json& root, const Override& o, const std::string& file) {
-  const auto tokens = pointer_tokens(o.pointer);
-  if (!tokens) throw SceneError("", "--set", "/json/pointer=value", json_quote(o.pointer + "=" + o.value));
-  if (tokens->size() > kMaxDepth) {  // each token may create a nested object
-    throw SceneError("", "--set", "a JSON pointer of at most " + std::to_string(kMaxDepth) + " tokens",
-                     std::to_string(tokens->size()) + " tokens");
-  }
-
-  json value;
-  try {
-    value = json::parse(o.value);
-    ValidatingSax sax(o.value, file, o.pointer);  // duplicate keys in an object value
-    json::sax_parse(o.value, &sax);
-  } catch (const json::parse_error&) {
-    value = o.value;  // not JSON: a plain string
-  } catch (const json::out_of_range&) {
-    throw SceneError(file, o.pointer, "a finite number", json_quote(o.value) + " (out of range)");
-  }
-
-  const auto fail = [&](const std::string& prefix, const std::string& why) {
-    throw SceneError(file, o.pointer, "an existing path",
-                     "--set " + o.pointer + ": " + (prefix.empty() ? std::string("/") : prefix) + " " + why);
-  };
-  json* node = &root;
-  std::string prefix;
-  for (std::size_t i = 0; i < tokens->size(); ++i) {
-    const std::string& tok = (*tokens)[i];
-    const bool last = i + 1 == tokens->size();
-    json* next = nullptr;
-    if (node->is_object()) {
-      if (last) {
-        (*node)[tok] = value;
-        return;
-      }
-      auto it = node->find(tok);
-      if (it == node->end()) it = node->emplace(tok, json::object()).first;  // create a missing block
-      next = &*it;
-    } else if (node->is_array()) {
-      const auto idx = array_index(tok);
-      if (!idx || *idx >= node->size()) {
-        fail(prefix, "is an array of " + std::to_string(node->size()) +
-                         (node->size() == 1 ? " element" : " elements") + ", it has no element " + json_quote(tok));
-      }
-      if (last) {
-        (*node)[*idx] = value;
-        return;
-      }
-      next = &(*node)[*idx];
-    } else {
-      fail(prefix, "is " + type_phrase(*node) + " (" + JsonReader::show(*node) + "), not an object or array");
-    }
-    prefix += "/" + JsonReader::escape_token(tok);
-    node = next;
-  }
-}
 
 // ---- small readers shared by several blocks --------------------------------------------------------
 
@@ -277,93 +57,6 @@ std::vector<double> increasing_times(const JsonReader& o, std::string_view key) 
     out.push_back(t);
   }
   return out;
-}
-
-// ---- overlap of explicit particles ----------------------------------------------------------------
-
-struct OverlapHit {
-  std::size_t k = 0;  // the later disk
-  std::size_t j = 0;  // the earlier disk it overlaps (smallest such index)
-  double overlap = 0.0;
-  double distance = 0.0;
-};
-
-// First disk K (in list order) that overlaps an earlier disk J, with the smallest such J.
-// Hierarchical hash grid: disks with radius in (r0*2^(L-1), r0*2^L] live on level L, whose cells
-// have side 2*r0*2^L and hold each disk in the cell of its centre. Non-overlapping disks occupy a
-// bounded number per cell, so a typical list is checked in O(n) expected time.
-std::optional<OverlapHit> first_overlap(const std::vector<ParticleSpec>& ps) {
-  if (ps.size() < 2) return std::nullopt;
-  double r0 = std::numeric_limits<double>::infinity();
-  for (const auto& p : ps) r0 = std::min(r0, p.radius);
-
-  struct Level {
-    double cell = 0.0;
-    std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> cells;
-    std::vector<std::uint32_t> members;
-  };
-  std::map<int, Level> levels;
-  constexpr double kLimit = 1073741824.0;  // 2^30: cell indices are clamped into int32 range
-  const auto cell_index = [&](double v, double cell) -> std::int64_t {
-    double c = std::floor(v / cell);
-    if (!(c > -kLimit)) c = -kLimit;  // also catches NaN
-    if (c > kLimit) c = kLimit;
-    return static_cast<std::int64_t>(c);
-  };
-  const auto key = [](std::int64_t ix, std::int64_t iy) {
-    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(ix)) << 32) |
-           static_cast<std::uint64_t>(static_cast<std::uint32_t>(iy));
-  };
-  const auto level_of = [&](double r) {
-    int level = 0;
-    while (std::ldexp(r0, level) < r && level < 4096) ++level;
-    return level;
-  };
-
-  for (std::size_t k = 0; k < ps.size(); ++k) {
-    const ParticleSpec& pk = ps[k];
-    std::optional<OverlapHit> best;
-    const auto consider = [&](std::uint32_t j) {
-      if (best && j >= best->j) return;
-      const ParticleSpec& pj = ps[j];
-      if (pk.fixed && pj.fixed) return;  // a rough bed of overlapping fixed disks never interacts with itself
-      const double dx = pk.position.x - pj.position.x;
-      const double dy = pk.position.y - pj.position.y;
-      const double sum = pk.radius + pj.radius;
-      const double d = std::sqrt(dx * dx + dy * dy);
-      const double overlap = sum - d;
-      // Exact contact is allowed; a relative 1e-9 absorbs rounding in generated packings.
-      if (overlap > 1e-9 * sum) best = OverlapHit{k, j, overlap, d};
-    };
-    for (auto& [l, level] : levels) {
-      (void)l;
-      const double reach = pk.radius + level.cell / 2;  // every radius on this level <= cell/2
-      const auto ix0 = cell_index(pk.position.x - reach, level.cell);
-      const auto ix1 = cell_index(pk.position.x + reach, level.cell);
-      const auto iy0 = cell_index(pk.position.y - reach, level.cell);
-      const auto iy1 = cell_index(pk.position.y + reach, level.cell);
-      const double ncells = static_cast<double>(ix1 - ix0 + 1) * static_cast<double>(iy1 - iy0 + 1);
-      if (ncells > static_cast<double>(level.members.size())) {
-        for (std::uint32_t j : level.members) consider(j);
-      } else {
-        for (auto ix = ix0; ix <= ix1; ++ix) {
-          for (auto iy = iy0; iy <= iy1; ++iy) {
-            auto it = level.cells.find(key(ix, iy));
-            if (it == level.cells.end()) continue;
-            for (std::uint32_t j : it->second) consider(j);
-          }
-        }
-      }
-    }
-    if (best) return best;
-    const int l = level_of(pk.radius);
-    Level& level = levels[l];
-    level.cell = 2.0 * std::ldexp(r0, l);
-    const auto idx = static_cast<std::uint32_t>(k);
-    level.cells[key(cell_index(pk.position.x, level.cell), cell_index(pk.position.y, level.cell))].push_back(idx);
-    level.members.push_back(idx);
-  }
-  return std::nullopt;
 }
 
 // ---- blocks ------------------------------------------------------------------------------------
@@ -548,6 +241,250 @@ FrameSettings read_frame_settings(const JsonReader& o) {
   return fr;
 }
 
+// ---- the blocks of a scene, each read into the Scene in the order build_scene lists them (which is also
+// the order in which their errors are found) ----
+
+// name, description, gravity, material. Defaults come from the plain structs of scene.h, so that the two
+// can never disagree.
+void read_identity(const JsonReader& r, const std::string& file, Scene& s) {
+  const Scene defaults;
+  s.name = r.string_or("name", fs::path(file).stem().string(), true);
+  s.description = r.string_or("description", "");
+  s.gravity = r.vec2_or("gravity", defaults.gravity, "m/s^2");
+  const JsonReader m = r.object_or_empty("material", {"density"});
+  s.density = m.number_or("density", defaults.density, NumberRule::positive(), "kg/m^3");
+}
+
+// particles: required, except in a scene that continues another one (`start`), whose disks come from that
+// scene's state; there they would be ignored, so they are refused.
+void read_particles(const JsonReader& r, Scene& s) {
+  if (r.has("particles") && r.has("start")) {
+    r.object("particles", {"list", "generator"}, "an object").fail(
+        "no particles block in a scene with /start (its disks come from the scene it starts from)",
+        "a particles block");
+  }
+  if (r.has("start")) return;
+  const JsonReader p = r.object("particles", {"list", "generator"}, "an object with \"list\" and/or \"generator\"");
+  if (!p.has("list") && !p.has("generator")) {
+    p.fail("at least one of \"list\" (explicit disks) or \"generator\" (log-normal radii)");
+  }
+  for (JsonReader& e : p.array_or_empty("list")) s.particles.list.push_back(read_particle(e));
+  if (p.has("generator")) {
+    const JsonReader g = p.object("generator",
+                                  {"region", "count", "median_radius", "sigma", "min_radius", "max_radius", "seed",
+                                   "velocity", "boulders"},
+                                  "a generator {\"region\", \"count\", \"median_radius\", \"sigma\", ...}");
+    s.particles.generator = read_generator(g);
+  }
+  const LogNormalGenerator* gen = s.particles.generator ? &*s.particles.generator : nullptr;
+  const std::int64_t total = static_cast<std::int64_t>(s.particles.list.size()) +
+                             (gen ? static_cast<std::int64_t>(gen->count) + gen->boulder_count : 0);
+  if (total < 1) p.fail("at least 1 particle in total (list entries + generator count + boulder count)", "0 particles");
+}
+
+std::vector<Wall> read_geometry(const JsonReader& r) {
+  const JsonReader g = r.object_or_empty("geometry", {"walls"});
+  std::vector<Wall> out;
+  std::map<std::string, std::size_t> names;
+  auto walls = g.array_or_empty("walls");
+  for (std::size_t i = 0; i < walls.size(); ++i) {
+    Wall wall = read_wall(walls[i]);
+    const auto [it, inserted] = names.emplace(wall.name, i);
+    if (!inserted) {
+      walls[i].child("name").fail("a wall name not used by another wall",
+                                  json_quote(wall.name) + " (already the name of /geometry/walls/" +
+                                      std::to_string(it->second) + ")");
+    }
+    out.push_back(std::move(wall));
+  }
+  return out;
+}
+
+void read_contact(const JsonReader& r, Scene& s) {
+  const JsonReader c = r.object("contact", {"particle_particle", "particle_wall"},
+                                "an object {\"particle_particle\": ..., \"particle_wall\": ...}");
+  s.particle_particle = read_class(class_object(c, "particle_particle"));
+  if (c.has("particle_wall")) {
+    s.particle_wall = read_class(class_object(c, "particle_wall"));
+  } else if (!s.walls.empty()) {
+    c.fail_missing("particle_wall", std::string(kClassWhat) + " (required because the scene has walls)");
+  } else {
+    s.particle_wall = s.particle_particle;
+    c.set_output("particle_wall", class_json(s.particle_wall));
+  }
+}
+
+GlobalDamping read_damping(const JsonReader& d) {
+  GlobalDamping gd;
+  gd.translational = d.number_or("translational", 0.0, NumberRule::non_negative(), kNs);
+  gd.rotational = d.number_or("rotational", 0.0, NumberRule::non_negative(), kNms);
+  return gd;
+}
+
+TimeSettings read_time(const JsonReader& r) {
+  const JsonReader t = r.object("time", {"dt", "end", "output_interval", "allow_unstable_dt"},
+                                "an object {\"dt\", \"end\", \"output_interval\", \"allow_unstable_dt\"}");
+  TimeSettings time;
+  time.dt = t.number("dt", NumberRule::positive(), "s");
+  time.end = t.number("end", NumberRule::positive(), "s");
+  time.output_interval = t.number_or("output_interval", kDefaultOutputInterval, NumberRule::positive(), "s");
+  time.allow_unstable_dt = t.boolean_or("allow_unstable_dt", false);
+  return time;
+}
+
+StartFrom read_start(const JsonReader& st, const std::string& file) {
+  StartFrom sf;
+  sf.from = st.string("from", true);
+  const JsonReader at = st.child("at");
+  if (!at.is_missing() && at.value().is_string()) {
+    if (at.as_string() != "end") at.fail("a time >= 0 (s) or \"end\"");
+    sf.at_end = true;
+  } else {
+    sf.at = st.number("at", NumberRule::non_negative(), "s");
+  }
+  if (st.has("clock")) sf.clock = st.number("clock", NumberRule::non_negative(), "s");
+  sf.path = (fs::path(file).parent_path() / fs::path(sf.from)).lexically_normal().string();
+  std::error_code ec;
+  if (!fs::is_regular_file(sf.path, ec)) {
+    st.child("from").fail("an existing scene file (resolved against the directory of this scene file)",
+                          json_quote(sf.from) + " -> " + json_quote(sf.path) + " does not exist");
+  }
+  return sf;
+}
+
+StopCondition read_stop(const JsonReader& st) {
+  StopCondition sc;
+  sc.kinetic_energy_per_particle = st.number("kinetic_energy_per_particle", NumberRule::positive(), "J/m");
+  sc.after = st.number_or("after", 0.0, NumberRule::non_negative(), "s");
+  return sc;
+}
+
+AnalysisSettings read_analysis(const JsonReader& a) {
+  AnalysisSettings an;
+  an.bed = a.string("bed", true);
+  an.flow_direction = unit_vector(a, "flow_direction", an.flow_direction);
+  if (a.has("profiles")) {
+    const JsonReader p = a.object("profiles", {"times", "half_width", "layers", "section"});
+    an.profile_times = increasing_times(p, "times");
+    an.profile_half_width = p.number_or("half_width", an.profile_half_width, NumberRule::positive(), "m");
+    an.profile_layers = static_cast<int>(p.integer_or("layers", an.profile_layers, IntRule::int_at_least(1)));
+    if (p.has("section")) an.profile_section = p.number("section", NumberRule::any(), "m");
+  }
+  if (a.has("fields")) {
+    const JsonReader f = a.object("fields", {"times"});
+    an.field_times = increasing_times(f, "times");
+  }
+  if (a.has("plain_start")) an.plain_start = a.number("plain_start", NumberRule::any(), "m");
+  an.deposit_velocity = a.number_or("deposit_velocity", an.deposit_velocity, NumberRule::positive(), "m/s");
+  an.head_count = static_cast<int>(a.integer_or("head_count", an.head_count, IntRule::int_at_least(2)));
+  an.radius_class_width = a.number_or("radius_class_width", an.radius_class_width, NumberRule::positive(), "m");
+  an.wall_alpha = a.number_or("wall_alpha", an.wall_alpha, NumberRule::positive());
+  return an;
+}
+
+Domain read_domain(const JsonReader& d) {
+  Domain dom;
+  dom.min = d.vec2("min", "m");
+  dom.max = d.vec2("max", "m");
+  if (!(dom.max.x > dom.min.x && dom.max.y > dom.min.y)) {
+    d.child("max").fail("a point [x, y] greater than domain.min = " + show_vec(dom.min) + " in both components (m)");
+  }
+  return dom;
+}
+
+WatchdogSettings read_watchdog(const JsonReader& r) {
+  const JsonReader w = r.object_or_empty("watchdog", {"max_overlap_ratio", "energy_tolerance", "check_every"});
+  const WatchdogSettings d;
+  WatchdogSettings out;
+  out.max_overlap_ratio = w.number_or("max_overlap_ratio", d.max_overlap_ratio,
+                                      NumberRule::interval(0.0, true, 2.0, false), "overlap / smaller radius");
+  out.energy_tolerance = w.number_or("energy_tolerance", d.energy_tolerance, NumberRule::positive());
+  out.check_every = static_cast<int>(w.integer_or("check_every", d.check_every, IntRule::int_at_least(1)));
+  return out;
+}
+
+// `checkpoint_paths` receives the JSON path of each checkpoint time, for the cross-field check.
+OutputSettings read_output(const JsonReader& r, std::vector<std::string>& checkpoint_paths) {
+  const OutputSettings defaults;
+  OutputSettings out;
+  const JsonReader o = r.object_or_empty("output", kOutputKeys);
+  if (o.has("frames")) out.frames = read_frame_settings(o);
+  out.series = o.boolean_or("series", defaults.series);
+  double prev = 0.0;
+  bool first = true;
+  for (const JsonReader& c : o.array_or_empty("checkpoints")) {
+    const double t =
+        c.as_number(first ? NumberRule::positive() : NumberRule::greater_than(prev, "the previous checkpoint"), "s");
+    out.checkpoints.push_back(t);
+    checkpoint_paths.push_back(c.path());
+    prev = t;
+    first = false;
+  }
+  out.checkpoint_every = o.number_or("checkpoint_every", defaults.checkpoint_every, NumberRule::non_negative(),
+                                     "s of wall time (0: no rolling checkpoint)");
+  out.front_direction = unit_vector(o, "front_direction", defaults.front_direction);
+  return out;
+}
+
+// ---- rules between fields, checked once every field has been read ----
+
+void check_output_interval(const json& root, const std::string& file, const Scene& s) {
+  if (s.time.output_interval >= s.time.dt) return;
+  const std::string expected = "a number >= time.dt = " + format_number(s.time.dt) + " (s)";
+  const bool given = root.at("time").contains("output_interval");
+  throw SceneError(file, "/time/output_interval", expected,
+                   given ? JsonReader::show(root.at("time").at("output_interval"))
+                         : "nothing (the default " + format_number(kDefaultOutputInterval) + " is less than time.dt)");
+}
+
+void check_bed(const std::string& file, const Scene& s) {
+  if (!s.analysis) return;
+  for (const Wall& w : s.walls) {
+    if (w.name == s.analysis->bed) return;
+  }
+  std::string names;
+  for (const Wall& w : s.walls) names += (names.empty() ? "" : ", ") + json_quote(w.name);
+  throw SceneError(file, "/analysis/bed", "the name of a wall of /geometry/walls (" + names + ")",
+                   json_quote(s.analysis->bed));
+}
+
+void check_times(const json& root, const std::string& file, const Scene& s,
+                 const std::vector<std::string>& checkpoint_paths) {
+  const std::string before_end = "a number >= 0 and < time.end = " + format_number(s.time.end) + " (s)";
+  if (s.start && s.start->clock && !(*s.start->clock < s.time.end)) {
+    throw SceneError(file, "/start/clock", before_end, JsonReader::show(root.at("start").at("clock")));
+  }
+  if (s.start && !s.start->at_end && !s.start->clock && !(s.start->at < s.time.end)) {
+    throw SceneError(file, "/start/at", before_end, JsonReader::show(root.at("start").at("at")));
+  }
+  for (std::size_t i = 0; i < s.output.checkpoints.size(); ++i) {
+    if (s.output.checkpoints[i] > s.time.end) {
+      throw SceneError(file, checkpoint_paths[i], "a number > 0 and <= time.end = " + format_number(s.time.end) + " (s)",
+                       JsonReader::show(root.at("output").at("checkpoints").at(i)));
+    }
+  }
+}
+
+void check_list_overlaps(const std::string& file, const Scene& s) {
+  const auto hit = first_overlap(s.particles.list);
+  if (!hit) return;
+  const ParticleSpec& a = s.particles.list[hit->k];
+  const ParticleSpec& b = s.particles.list[hit->j];
+  throw SceneError(file, "/particles/list/" + std::to_string(hit->k), "a disk that does not overlap any other listed disk",
+                   "overlap with /particles/list/" + std::to_string(hit->j) + " by " + format_number(hit->overlap) +
+                       " m (centre distance " + format_number(hit->distance) + " m, radii " + format_number(a.radius) +
+                       " + " + format_number(b.radius) + " m)");
+}
+
+// The effective scene as canonical JSON, and the same without what does not change the results (its
+// identity, which the scene hash is computed from).
+void record_effective_json(const json& effective, Scene& s) {
+  s.canonical_json = effective.dump(-1, ' ', false, json::error_handler_t::replace);
+  json identity = effective;
+  if (identity.contains("output") && identity["output"].is_object()) identity["output"].erase("checkpoint_every");
+  s.identity_json = identity.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
 Scene build_scene(const json& root, const std::string& file) {
   Scene s;
   s.file = file;
@@ -556,266 +493,48 @@ Scene build_scene(const json& root, const std::string& file) {
   r.expect_object({"name", "description", "gravity", "material", "particles", "geometry", "contact", "water",
                    "damping", "time", "start", "stop", "domain", "watchdog", "output", "analysis"},
                   "a JSON object at the top level");
-
-  // Defaults come from the plain structs of scene.h, so that the two can never disagree.
-  const Scene defaults;
-  s.name = r.string_or("name", fs::path(file).stem().string(), true);
-  s.description = r.string_or("description", "");
-  s.gravity = r.vec2_or("gravity", defaults.gravity, "m/s^2");
-  {
-    const JsonReader m = r.object_or_empty("material", {"density"});
-    s.density = m.number_or("density", defaults.density, NumberRule::positive(), "kg/m^3");
-  }
-
-  // particles: required, except in a scene that continues another one (`start`), whose disks come
-  // from that scene's state; there they would be ignored, so they are refused.
-  if (r.has("particles") && r.has("start")) {
-    r.object("particles", {"list", "generator"}, "an object").fail(
-        "no particles block in a scene with /start (its disks come from the scene it starts from)",
-        "a particles block");
-  }
-  if (!r.has("start")) {
-    const JsonReader p = r.object("particles", {"list", "generator"},
-                                  "an object with \"list\" and/or \"generator\"");
-    if (!p.has("list") && !p.has("generator")) {
-      p.fail("at least one of \"list\" (explicit disks) or \"generator\" (log-normal radii)");
-    }
-    for (JsonReader& e : p.array_or_empty("list")) s.particles.list.push_back(read_particle(e));
-    if (p.has("generator")) {
-      const JsonReader g = p.object("generator",
-                                    {"region", "count", "median_radius", "sigma", "min_radius", "max_radius", "seed",
-                                     "velocity", "boulders"},
-                                    "a generator {\"region\", \"count\", \"median_radius\", \"sigma\", ...}");
-      s.particles.generator = read_generator(g);
-    }
-    const std::int64_t total = static_cast<std::int64_t>(s.particles.list.size()) +
-                               (s.particles.generator ? static_cast<std::int64_t>(s.particles.generator->count) +
-                                                            s.particles.generator->boulder_count
-                                                      : 0);
-    if (total < 1) {
-      p.fail("at least 1 particle in total (list entries + generator count + boulder count)", "0 particles");
-    }
-  }
-
-  // geometry
-  {
-    const JsonReader g = r.object_or_empty("geometry", {"walls"});
-    std::map<std::string, std::size_t> names;
-    auto walls = g.array_or_empty("walls");
-    for (std::size_t i = 0; i < walls.size(); ++i) {
-      Wall wall = read_wall(walls[i]);
-      const auto [it, inserted] = names.emplace(wall.name, i);
-      if (!inserted) {
-        walls[i].child("name").fail("a wall name not used by another wall",
-                                    json_quote(wall.name) + " (already the name of /geometry/walls/" +
-                                        std::to_string(it->second) + ")");
-      }
-      s.walls.push_back(std::move(wall));
-    }
-  }
-
-  // contact
-  {
-    const JsonReader c = r.object("contact", {"particle_particle", "particle_wall"},
-                                  "an object {\"particle_particle\": ..., \"particle_wall\": ...}");
-    s.particle_particle = read_class(class_object(c, "particle_particle"));
-    if (c.has("particle_wall")) {
-      s.particle_wall = read_class(class_object(c, "particle_wall"));
-    } else if (!s.walls.empty()) {
-      c.fail_missing("particle_wall", std::string(kClassWhat) + " (required because the scene has walls)");
-    } else {
-      s.particle_wall = s.particle_particle;
-      c.set_output("particle_wall", class_json(s.particle_wall));
-    }
-  }
-
+  read_identity(r, file, s);
+  read_particles(r, s);
+  s.walls = read_geometry(r);
+  read_contact(r, s);
   if (r.has("water")) {
     s.water = read_water(r.object("water", {"density", "drag_coefficients", "gap"},
                                   "an object {\"density\", \"drag_coefficients\", \"gap\"}"));
   }
-
-  if (r.has("damping")) {
-    const JsonReader d = r.object("damping", {"translational", "rotational"});
-    GlobalDamping gd;
-    gd.translational = d.number_or("translational", 0.0, NumberRule::non_negative(), kNs);
-    gd.rotational = d.number_or("rotational", 0.0, NumberRule::non_negative(), kNms);
-    s.damping = gd;
-  }
-
-  {
-    const JsonReader t = r.object("time", {"dt", "end", "output_interval", "allow_unstable_dt"},
-                                  "an object {\"dt\", \"end\", \"output_interval\", \"allow_unstable_dt\"}");
-    s.time.dt = t.number("dt", NumberRule::positive(), "s");
-    s.time.end = t.number("end", NumberRule::positive(), "s");
-    s.time.output_interval = t.number_or("output_interval", kDefaultOutputInterval, NumberRule::positive(), "s");
-    s.time.allow_unstable_dt = t.boolean_or("allow_unstable_dt", false);
-  }
-
+  if (r.has("damping")) s.damping = read_damping(r.object("damping", {"translational", "rotational"}));
+  s.time = read_time(r);
   if (r.has("start")) {
-    const JsonReader st = r.object("start", {"from", "at", "clock"},
-                                   "an object {\"from\": \"scene.json\", \"at\": t or \"end\", \"clock\": t}");
-    StartFrom sf;
-    sf.from = st.string("from", true);
-    const JsonReader at = st.child("at");
-    if (!at.is_missing() && at.value().is_string()) {
-      if (at.as_string() != "end") at.fail("a time >= 0 (s) or \"end\"");
-      sf.at_end = true;
-    } else {
-      sf.at = st.number("at", NumberRule::non_negative(), "s");
-    }
-    if (st.has("clock")) sf.clock = st.number("clock", NumberRule::non_negative(), "s");
-    sf.path = (fs::path(file).parent_path() / fs::path(sf.from)).lexically_normal().string();
-    std::error_code ec;
-    if (!fs::is_regular_file(sf.path, ec)) {
-      st.child("from").fail("an existing scene file (resolved against the directory of this scene file)",
-                            json_quote(sf.from) + " -> " + json_quote(sf.path) + " does not exist");
-    }
-    s.start = sf;
+    s.start = read_start(r.object("start", {"from", "at", "clock"},
+                                  "an object {\"from\": \"scene.json\", \"at\": t or \"end\", \"clock\": t}"),
+                         file);
   }
-
   if (r.has("stop")) {
-    const JsonReader st = r.object("stop", {"kinetic_energy_per_particle", "after"},
-                                   "an object {\"kinetic_energy_per_particle\": J/m, \"after\": t}");
-    StopCondition sc;
-    sc.kinetic_energy_per_particle = st.number("kinetic_energy_per_particle", NumberRule::positive(), "J/m");
-    sc.after = st.number_or("after", 0.0, NumberRule::non_negative(), "s");
-    s.stop = sc;
+    s.stop = read_stop(r.object("stop", {"kinetic_energy_per_particle", "after"},
+                                "an object {\"kinetic_energy_per_particle\": J/m, \"after\": t}"));
   }
-
   if (r.has("analysis")) {
-    const JsonReader a = r.object("analysis",
-                                  {"bed", "flow_direction", "profiles", "fields", "plain_start", "deposit_velocity",
-                                   "head_count", "radius_class_width", "wall_alpha"},
-                                  "an object {\"bed\": wall name, ...}");
-    AnalysisSettings an;
-    an.bed = a.string("bed", true);
-    an.flow_direction = unit_vector(a, "flow_direction", an.flow_direction);
-    if (a.has("profiles")) {
-      const JsonReader p = a.object("profiles", {"times", "half_width", "layers", "section"});
-      an.profile_times = increasing_times(p, "times");
-      an.profile_half_width = p.number_or("half_width", an.profile_half_width, NumberRule::positive(), "m");
-      an.profile_layers = static_cast<int>(p.integer_or("layers", an.profile_layers, IntRule::int_at_least(1)));
-      if (p.has("section")) an.profile_section = p.number("section", NumberRule::any(), "m");
-    }
-    if (a.has("fields")) {
-      const JsonReader f = a.object("fields", {"times"});
-      an.field_times = increasing_times(f, "times");
-    }
-    if (a.has("plain_start")) an.plain_start = a.number("plain_start", NumberRule::any(), "m");
-    an.deposit_velocity = a.number_or("deposit_velocity", an.deposit_velocity, NumberRule::positive(), "m/s");
-    an.head_count = static_cast<int>(a.integer_or("head_count", an.head_count, IntRule::int_at_least(2)));
-    an.radius_class_width =
-        a.number_or("radius_class_width", an.radius_class_width, NumberRule::positive(), "m");
-    an.wall_alpha = a.number_or("wall_alpha", an.wall_alpha, NumberRule::positive());
-    s.analysis = an;
+    s.analysis = read_analysis(r.object("analysis",
+                                        {"bed", "flow_direction", "profiles", "fields", "plain_start", "deposit_velocity",
+                                         "head_count", "radius_class_width", "wall_alpha"},
+                                        "an object {\"bed\": wall name, ...}"));
   }
-
-  if (r.has("domain")) {
-    const JsonReader d = r.object("domain", {"min", "max"}, "an object {\"min\": [x, y], \"max\": [x, y]}");
-    Domain dom;
-    dom.min = d.vec2("min", "m");
-    dom.max = d.vec2("max", "m");
-    if (!(dom.max.x > dom.min.x && dom.max.y > dom.min.y)) {
-      d.child("max").fail("a point [x, y] greater than domain.min = " + show_vec(dom.min) +
-                          " in both components (m)");
-    }
-    s.domain = dom;
-  }
-
-  {
-    const JsonReader w = r.object_or_empty("watchdog", {"max_overlap_ratio", "energy_tolerance", "check_every"});
-    const WatchdogSettings& d = defaults.watchdog;
-    s.watchdog.max_overlap_ratio = w.number_or("max_overlap_ratio", d.max_overlap_ratio,
-                                               NumberRule::interval(0.0, true, 2.0, false), "overlap / smaller radius");
-    s.watchdog.energy_tolerance = w.number_or("energy_tolerance", d.energy_tolerance, NumberRule::positive());
-    s.watchdog.check_every = static_cast<int>(w.integer_or("check_every", d.check_every, IntRule::int_at_least(1)));
-  }
-
+  if (r.has("domain")) s.domain = read_domain(r.object("domain", {"min", "max"}, "an object {\"min\": [x, y], \"max\": [x, y]}"));
+  s.watchdog = read_watchdog(r);
   std::vector<std::string> checkpoint_paths;
-  {
-    const JsonReader o = r.object_or_empty("output", kOutputKeys);
-    if (o.has("frames")) s.output.frames = read_frame_settings(o);
-    s.output.series = o.boolean_or("series", defaults.output.series);
-    double prev = 0.0;
-    bool first = true;
-    for (const JsonReader& c : o.array_or_empty("checkpoints")) {
-      const double t = c.as_number(first ? NumberRule::positive() : NumberRule::greater_than(prev, "the previous checkpoint"), "s");
-      s.output.checkpoints.push_back(t);
-      checkpoint_paths.push_back(c.path());
-      prev = t;
-      first = false;
-    }
-    s.output.checkpoint_every = o.number_or("checkpoint_every", defaults.output.checkpoint_every,
-                                            NumberRule::non_negative(), "s of wall time (0: no rolling checkpoint)");
-    s.output.front_direction = unit_vector(o, "front_direction", defaults.output.front_direction);
-  }
+  s.output = read_output(r, checkpoint_paths);
 
-  // ---- cross-field rules ----
-  if (s.time.output_interval < s.time.dt) {
-    const std::string expected = "a number >= time.dt = " + format_number(s.time.dt) + " (s)";
-    const bool given = root.at("time").contains("output_interval");
-    throw SceneError(file, "/time/output_interval", expected,
-                     given ? JsonReader::show(root.at("time").at("output_interval"))
-                           : "nothing (the default " + format_number(kDefaultOutputInterval) + " is less than time.dt)");
-  }
-  if (s.analysis) {
-    bool found = false;
-    for (const Wall& w : s.walls) found = found || w.name == s.analysis->bed;
-    if (!found) {
-      std::string names;
-      for (const Wall& w : s.walls) names += (names.empty() ? "" : ", ") + json_quote(w.name);
-      throw SceneError(file, "/analysis/bed", "the name of a wall of /geometry/walls (" + names + ")",
-                       json_quote(s.analysis->bed));
-    }
-  }
-  if (s.start && s.start->clock && !(*s.start->clock < s.time.end)) {
-    throw SceneError(file, "/start/clock", "a number >= 0 and < time.end = " + format_number(s.time.end) + " (s)",
-                     JsonReader::show(root.at("start").at("clock")));
-  }
-  if (s.start && !s.start->at_end && !s.start->clock && !(s.start->at < s.time.end)) {
-    throw SceneError(file, "/start/at", "a number >= 0 and < time.end = " + format_number(s.time.end) + " (s)",
-                     JsonReader::show(root.at("start").at("at")));
-  }
-  for (std::size_t i = 0; i < s.output.checkpoints.size(); ++i) {
-    if (s.output.checkpoints[i] > s.time.end) {
-      throw SceneError(file, checkpoint_paths[i], "a number > 0 and <= time.end = " + format_number(s.time.end) + " (s)",
-                       JsonReader::show(root.at("output").at("checkpoints").at(i)));
-    }
-  }
-  if (auto hit = first_overlap(s.particles.list)) {
-    const ParticleSpec& a = s.particles.list[hit->k];
-    const ParticleSpec& b = s.particles.list[hit->j];
-    throw SceneError(file, "/particles/list/" + std::to_string(hit->k),
-                     "a disk that does not overlap any other listed disk",
-                     "overlap with /particles/list/" + std::to_string(hit->j) + " by " + format_number(hit->overlap) +
-                         " m (centre distance " + format_number(hit->distance) + " m, radii " +
-                         format_number(a.radius) + " + " + format_number(b.radius) + " m)");
-  }
-
-  s.canonical_json = effective.dump(-1, ' ', false, json::error_handler_t::replace);
-  json identity = effective;
-  if (identity.contains("output") && identity["output"].is_object()) identity["output"].erase("checkpoint_every");
-  s.identity_json = identity.dump(-1, ' ', false, json::error_handler_t::replace);
+  check_output_interval(root, file, s);
+  check_bed(file, s);
+  check_times(root, file, s, checkpoint_paths);
+  check_list_overlaps(file, s);
+  record_effective_json(effective, s);
   return s;
 }
 
 }  // namespace
 
-Override parse_override(const std::string& text) {
-  const auto eq = text.find('=');
-  if (eq == std::string::npos || eq == 0 || text[0] != '/') {
-    throw SceneError("", "--set", "/json/pointer=value", json_quote(text));
-  }
-  Override o{text.substr(0, eq), text.substr(eq + 1)};
-  if (!pointer_tokens(o.pointer)) {
-    throw SceneError("", "--set", "/json/pointer=value (in the pointer, \"~\" must be followed by 0 or 1)",
-                     json_quote(text));
-  }
-  return o;
-}
-
 Scene load_scene_text(const std::string& json_text, const std::string& file, const std::vector<Override>& overrides) {
-  json root = parse_json(json_text, file);
+  json root = parse_scene_json(json_text, file);
   if (!root.is_object()) {
     throw SceneError(file, "", "a JSON object {...} at the top level", JsonReader::show(root));
   }

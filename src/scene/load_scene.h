@@ -6,18 +6,9 @@
 #include <vector>
 
 #include "scene/scene.h"
+#include "scene/scene_json.h"
 
 namespace debrisbox {
-
-// One `--set /json/pointer=value` override. The value is parsed as JSON when it parses
-// (numbers, true/false, arrays, objects, quoted strings) and taken as a plain string otherwise.
-struct Override {
-  std::string pointer;  // e.g. "/contact/particle_particle/mu"
-  std::string value;    // e.g. "0.3"
-};
-
-// Parses "pointer=value"; throws SceneError (file "", path "--set") when malformed.
-Override parse_override(const std::string& text);
 
 // Reads, applies the overrides in order, validates every field and fills defaults.
 // Throws SceneError on any problem; never returns a partly valid scene.

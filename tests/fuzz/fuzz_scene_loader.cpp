@@ -7,7 +7,7 @@
 // Expected failure: SceneError, and only that. Anything else escaping (std::logic_error from the JSON reader,
 // an nlohmann exception, ...), a crash, a hang or a sanitizer report is a bug. A scene that loads must also
 // load again from its effective JSON (Scene::canonical_json, what summary.json records and the cache key
-// hashes) to the same effective JSON, as tests/unit/scene_loader_test.cpp states for one scene.
+// hashes) to the same effective JSON, as tests/unit/scene/load_scene_test.cpp states for one scene.
 //
 // No side effects: nothing is written. `start.from` is resolved against the directory of "fuzz.json", i.e.
 // the working directory, and checked with a stat() only (tests/fuzz/run.sh runs the harness in scenes/, so

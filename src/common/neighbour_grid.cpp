@@ -1,12 +1,12 @@
-#include "analysis/neighbour_grid.h"
+#include "common/neighbour_grid.h"
 
 #include <cmath>
 #include <stdexcept>
 
 namespace debrisbox {
 
-NeighbourGrid::NeighbourGrid(const ParticleState& state, const std::vector<int>& members,
-                             double cell)
+NeighbourGrid::NeighbourGrid(const std::vector<double>& x, const std::vector<double>& y,
+                             const std::vector<int>& members, double cell)
     : cell_(cell) {
   if (!(cell > 0.0) || !std::isfinite(cell)) {
     throw std::invalid_argument("NeighbourGrid: the cell size must be positive and finite");
@@ -15,7 +15,7 @@ NeighbourGrid::NeighbourGrid(const ParticleState& state, const std::vector<int>&
   keyed.reserve(members.size());
   for (int id : members) {
     const auto i = static_cast<std::size_t>(id);
-    keyed.emplace_back(key(index(state.x[i]), index(state.y[i])), id);
+    keyed.emplace_back(key(index(x[i]), index(y[i])), id);
   }
   // Sorting by (key, id) groups each cell contiguously and keeps ids ascending inside a cell,
   // so visits are deterministic whatever the order of `members`.

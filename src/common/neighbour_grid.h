@@ -1,5 +1,6 @@
-// A hashed uniform grid over a chosen set of particle ids, for fixed-range neighbour queries (the
-// scattering and velocity-roughness analyses).
+// A hashed uniform grid over a chosen set of points (particle ids into coordinate arrays), for
+// fixed-range neighbour queries: the scattering and velocity-roughness analyses, and the loader's check
+// that listed disks do not overlap.
 #pragma once
 
 #include <algorithm>
@@ -8,8 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "model/particle_state.h"
-#include "scene/scene.h"  // Vec2d
+#include "common/vec2.h"
 
 namespace debrisbox {
 
@@ -18,8 +18,10 @@ namespace debrisbox {
 // occupied cells, not the bounding box of the particles.
 class NeighbourGrid {
  public:
-  // cell > 0 (m). `members` are particle ids into `state`; the grid keeps only their positions.
-  NeighbourGrid(const ParticleState& state, const std::vector<int>& members, double cell);
+  // cell > 0 (m). `members` are ids into the coordinate arrays `x` and `y` (e.g. a ParticleState's); the
+  // grid keeps only their cells. std::invalid_argument for a cell that is not positive and finite.
+  NeighbourGrid(const std::vector<double>& x, const std::vector<double>& y, const std::vector<int>& members,
+                double cell);
 
   // Calls f(j) for every member j whose cell overlaps the square [p - range, p + range]
   // (a superset of the disc of radius `range`: callers check the true distance). Cells are
