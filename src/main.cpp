@@ -22,62 +22,100 @@ std::vector<Override> parse_overrides(const std::vector<std::string>& sets) {
   return out;
 }
 
+// The options of each command, filled by CLI11.
+struct Commands {
+  RunOptions run;
+  std::vector<std::string> sets;
+  CLI::App* check = nullptr;
+  std::string check_file;
+  std::vector<std::string> check_sets;
+  CLI::App* bench = nullptr;
+  BenchOptions bench_options;
+  CLI::App* compare = nullptr;
+  std::string run_a, run_b;
+  double compare_every = 2.0;
+  CLI::App* render = nullptr;
+  RenderOptions render_options;
+};
+
+void add_run_options(CLI::App& app, Commands& c) {
+  app.add_option("scene", c.run.scene_file, "scene file (JSON) to run")->check(CLI::ExistingFile);
+  app.add_option("-o,--output", c.run.output_dir, "output folder (default out/<scene name>/)");
+  app.add_option("--set", c.sets, "override a scene value: /json/pointer=value (repeatable)");
+  app.add_option("--until", c.run.until, "stop at this simulated time (s) instead of /time/end");
+  app.add_option("--resume", c.run.resume,
+                 "continue this scene: from a checkpoint FILE, from the newest valid checkpoint of a run folder DIR, "
+                 "or 'auto' (of the output folder)");
+  app.add_option("--cache", c.run.cache_dir, "folder for cached prerequisite states (default out/.cache/)");
+  app.add_flag("-q,--quiet", c.run.quiet, "no progress line and no closing line");
+  app.add_flag("--no-render", c.run.no_render, "skip frames, video and plots");
+}
+
+void add_check_command(CLI::App& app, Commands& c) {
+  c.check = app.add_subcommand("check", "validate a scene and print what will be simulated");
+  c.check->add_option("scene", c.check_file, "scene file (JSON)")->required()->check(CLI::ExistingFile);
+  c.check->add_option("--set", c.check_sets, "override a scene value: /json/pointer=value (repeatable)");
+}
+
+void add_bench_command(CLI::App& app, Commands& c) {
+  c.bench = app.add_subcommand("bench", "measure particle-steps per second on standard cases");
+  BenchOptions& o = c.bench_options;
+  c.bench->add_option("--sizes", o.sizes, "particle counts (default 1000 10000 100000)");
+  c.bench->add_option("--seconds", o.min_seconds, "minimum measured wall time per case (s)");
+  c.bench->add_option("--steps", o.steps, "measure exactly this many steps per case (for callgrind)");
+  c.bench->add_option("--csv", o.csv, "also write the results to this CSV file");
+  c.bench->add_option("--case", o.cases,
+                      "cases to run: collapse, pile (default both), frames (the cost of a frame at four sizes)");
+}
+
+void add_compare_command(CLI::App& app, Commands& c) {
+  c.compare = app.add_subcommand("compare", "two finished runs side by side (e.g. dry vs wet)");
+  c.compare->add_option("run_a", c.run_a, "output folder of the first run")->required()->check(CLI::ExistingDirectory);
+  c.compare->add_option("run_b", c.run_b, "output folder of the second run")->required()->check(CLI::ExistingDirectory);
+  c.compare->add_option("--every", c.compare_every, "interval of the velocity table (s)");
+}
+
+void add_render_command(CLI::App& app, Commands& c) {
+  c.render = app.add_subcommand("render", "draw a finished run's frames again, without simulating");
+  RenderOptions& o = c.render_options;
+  c.render->add_option("run", o.run_dir, "output folder of a run with frames")->required()->check(CLI::ExistingDirectory);
+  c.render->add_option("-o,--output", o.output_dir, "folder for the frames and video (default RUN/render)");
+  c.render->add_option("--colour", o.colour, "radius or speed");
+  c.render->add_option("--view", o.view, "front or domain");
+  c.render->add_option("--front-width", o.front_width, "metres across a front close-up");
+  c.render->add_option("--rotation", o.rotation, "degrees to turn the scene before drawing");
+  c.render->add_option("--fps", o.fps, "frames per second of the video");
+  c.render->add_option("--width", o.width, "pixels (even)");
+  c.render->add_option("--height", o.height, "pixels (even)");
+  c.render->add_flag("--vectors", o.velocity_vectors, "draw velocity vectors");
+  c.render->add_flag("--forces", o.force_vectors, "draw wall-element force vectors");
+}
+
+int dispatch(const CLI::App& app, Commands& c) {
+  if (*c.check) return check_command(c.check_file, parse_overrides(c.check_sets));
+  if (*c.bench) return bench_command(c.bench_options);
+  if (*c.compare) return compare_command(c.run_a, c.run_b, c.compare_every);
+  if (*c.render) return render_command(c.render_options);
+  if (c.run.scene_file.empty()) {
+    std::cerr << app.help();
+    return kExitBadInput;
+  }
+  c.run.overrides = parse_overrides(c.sets);
+  return run_command(c.run);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"debrisbox: distinct element simulation of debris flows and dry rock avalanches"};
   app.set_version_flag("--version", std::string("debrisbox ") + kVersion);
   app.require_subcommand(0, 1);
-
-  RunOptions run;
-  std::vector<std::string> sets;
-  app.add_option("scene", run.scene_file, "scene file (JSON) to run")->check(CLI::ExistingFile);
-  app.add_option("-o,--output", run.output_dir, "output folder (default out/<scene name>/)");
-  app.add_option("--set", sets, "override a scene value: /json/pointer=value (repeatable)");
-  app.add_option("--until", run.until, "stop at this simulated time (s) instead of /time/end");
-  app.add_option("--resume", run.resume,
-                 "continue this scene: from a checkpoint FILE, from the newest valid checkpoint of a run folder DIR, "
-                 "or 'auto' (of the output folder)");
-  app.add_option("--cache", run.cache_dir, "folder for cached prerequisite states (default out/.cache/)");
-  app.add_flag("-q,--quiet", run.quiet, "no progress line and no closing line");
-  app.add_flag("--no-render", run.no_render, "skip frames, video and plots");
-
-  CLI::App* check = app.add_subcommand("check", "validate a scene and print what will be simulated");
-  std::string check_file;
-  std::vector<std::string> check_sets;
-  check->add_option("scene", check_file, "scene file (JSON)")->required()->check(CLI::ExistingFile);
-  check->add_option("--set", check_sets, "override a scene value: /json/pointer=value (repeatable)");
-
-  CLI::App* bench = app.add_subcommand("bench", "measure particle-steps per second on standard cases");
-  BenchOptions bench_options;
-  bench->add_option("--sizes", bench_options.sizes, "particle counts (default 1000 10000 100000)");
-  bench->add_option("--seconds", bench_options.min_seconds, "minimum measured wall time per case (s)");
-  bench->add_option("--steps", bench_options.steps, "measure exactly this many steps per case (for callgrind)");
-  bench->add_option("--csv", bench_options.csv, "also write the results to this CSV file");
-  bench->add_option("--case", bench_options.cases,
-                    "cases to run: collapse, pile (default both), frames (the cost of a frame at four sizes)");
-
-  CLI::App* compare = app.add_subcommand("compare", "two finished runs side by side (e.g. dry vs wet)");
-  std::string run_a, run_b;
-  double compare_every = 2.0;
-  compare->add_option("run_a", run_a, "output folder of the first run")->required()->check(CLI::ExistingDirectory);
-  compare->add_option("run_b", run_b, "output folder of the second run")->required()->check(CLI::ExistingDirectory);
-  compare->add_option("--every", compare_every, "interval of the velocity table (s)");
-
-  CLI::App* render = app.add_subcommand("render", "draw a finished run's frames again, without simulating");
-  RenderOptions render_options;
-  render->add_option("run", render_options.run_dir, "output folder of a run with frames")->required()->check(CLI::ExistingDirectory);
-  render->add_option("-o,--output", render_options.output_dir, "folder for the frames and video (default RUN/render)");
-  render->add_option("--colour", render_options.colour, "radius or speed");
-  render->add_option("--view", render_options.view, "front or domain");
-  render->add_option("--front-width", render_options.front_width, "metres across a front close-up");
-  render->add_option("--rotation", render_options.rotation, "degrees to turn the scene before drawing");
-  render->add_option("--fps", render_options.fps, "frames per second of the video");
-  render->add_option("--width", render_options.width, "pixels (even)");
-  render->add_option("--height", render_options.height, "pixels (even)");
-  render->add_flag("--vectors", render_options.velocity_vectors, "draw velocity vectors");
-  render->add_flag("--forces", render_options.force_vectors, "draw wall-element force vectors");
-
+  Commands commands;
+  add_run_options(app, commands);
+  add_check_command(app, commands);
+  add_bench_command(app, commands);
+  add_compare_command(app, commands);
+  add_render_command(app, commands);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -90,18 +128,8 @@ int main(int argc, char** argv) {
     app.exit(e);
     return kExitBadInput;
   }
-
   try {
-    if (*check) return check_command(check_file, parse_overrides(check_sets));
-    if (*bench) return bench_command(bench_options);
-    if (*compare) return compare_command(run_a, run_b, compare_every);
-    if (*render) return render_command(render_options);
-    if (run.scene_file.empty()) {
-      std::cerr << app.help();
-      return kExitBadInput;
-    }
-    run.overrides = parse_overrides(sets);
-    return run_command(run);
+    return dispatch(app, commands);
   } catch (const SceneError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitBadInput;

@@ -9,17 +9,12 @@
 #include "analysis/scattering.h"
 #include "analysis/segregation.h"
 #include "analysis/velocity_roughness.h"
+#include "common/format.h"
 #include "io/atomic_file.h"
 
 namespace debrisbox {
 
 namespace {
-
-std::string fmt(const char* f, double a) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, a);
-  return b;
-}
 
 // The paper's deposit (section 5, Fig. 25), printed beside ours.
 constexpr double kPaperDepositLength = 86.8, kPaperDepositThickness = 10.7;
@@ -168,7 +163,7 @@ void FlowAnalyses::write_files(const Simulation& sim, Stage stage) {
     write_file_atomically(dir_ / "profile_fits.csv", head_ + fits_csv_);
   }
   for (const auto& [t, csv] : fields_) {
-    write_file_atomically(dir_ / "fields" / ("t" + fmt("%.6g", t) + ".csv"), head_ + csv);
+    write_file_atomically(dir_ / "fields" / ("t" + format_double(t, "%.6g") + ".csv"), head_ + csv);
   }
   if (stage == Stage::end) write_segregation(sim);
 }
@@ -189,8 +184,8 @@ void FlowAnalyses::write_segregation(const Simulation& sim) const {
   std::string ranks_csv = head_ + "rank,radius_initial_m,radius_final_m\n";
   for (std::size_t k = 0; k < std::max(before.rank.size(), after.rank.size()); ++k) {
     std::snprintf(line, sizeof line, "%zu,%s,%s\n", k + 1,
-                  k < before.radius.size() ? fmt("%.4f", before.radius[k]).c_str() : "",
-                  k < after.radius.size() ? fmt("%.4f", after.radius[k]).c_str() : "");
+                  k < before.radius.size() ? format_double(before.radius[k], "%.4f").c_str() : "",
+                  k < after.radius.size() ? format_double(after.radius[k], "%.4f").c_str() : "");
     ranks_csv += line;
   }
   write_file_atomically(dir_ / "head_radii.csv", ranks_csv);

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "common/format.h"
 #include "scene/scene_error.h"
 #include "version.h"
 
@@ -11,12 +12,6 @@ namespace debrisbox {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string seconds(double t) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.6g s", t);
-  return b;
-}
 
 // The run folder a checkpoint belongs to: RUN/checkpoints/x.ckpt -> RUN.
 fs::path run_folder_of(const fs::path& file) {
@@ -30,7 +25,7 @@ std::string unfit(const Checkpoint& c, const std::string& scene_hash, double end
     return "a checkpoint of scene " + c.scene_name + " (hash " + c.scene_hash + ", program " + c.program_version +
            "), not of this one (hash " + scene_hash + ", program " + kVersion + ")";
   }
-  if (c.time() > end + 0.5 * c.dt) return "a checkpoint at t = " + seconds(c.time()) + ", after the end " + seconds(end);
+  if (c.time() > end + 0.5 * c.dt) return "a checkpoint at t = " + (format_double(c.time()) + " s") + ", after the end " + (format_double(end) + " s");
   return {};
 }
 
@@ -75,7 +70,7 @@ std::optional<ResumeChoice> choose_resume(const std::string& what, const fs::pat
     if (!quiet) {
       std::cerr << skipped;
       if (best) {
-        std::cerr << "resuming from " << best->file.string() << " (t = " << seconds(best->checkpoint.time()) << ")\n";
+        std::cerr << "resuming from " << best->file.string() << " (t = " << (format_double(best->checkpoint.time()) + " s") << ")\n";
       } else {
         std::cerr << "--resume " << what << ": no checkpoint of this scene in " << (dir / "checkpoints").string()
                   << ": starting from the beginning\n";
@@ -93,7 +88,7 @@ std::optional<ResumeChoice> choose_resume(const std::string& what, const fs::pat
     throw SceneError(what, "--resume", "a readable debrisbox checkpoint", e.what());
   }
   const std::string why = unfit(c, scene_hash, end);
-  if (!why.empty()) throw SceneError(what, "--resume", "a checkpoint of this scene up to its end " + seconds(end), why);
+  if (!why.empty()) throw SceneError(what, "--resume", "a checkpoint of this scene up to its end " + (format_double(end) + " s"), why);
   return ResumeChoice{std::move(c), fs::path(what), run_folder_of(what)};
 }
 

@@ -18,6 +18,7 @@
 #include "app/resume.h"
 #include "app/run_loop.h"
 #include "app/scene_plan.h"
+#include "common/format.h"
 #include "io/atomic_file.h"
 #include "io/checkpoint.h"
 #include "plots/plot_figures.h"
@@ -57,12 +58,6 @@ struct StartState {
   std::vector<PairHistory> pairs;
   std::vector<WallHistory> walls;
 };
-
-std::string num(double v, const char* f = "%.6g") {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
 
 // Default domain: the box of the walls and the root's initial particles, widened on every side by half
 // its larger side (at least 10 m), so that a particle leaving it has clearly left the scene.
@@ -118,14 +113,14 @@ std::optional<Checkpoint> prerequisite_state(const RunRequest& req, int& status)
   const fs::path file = prerequisite_checkpoint_file(plan, req.index, req.cache_dir);
   if (std::optional<Checkpoint> c = cached_state(file, plan.hashes[req.index - 1])) {
     if (!req.quiet) {
-      std::cerr << "reusing the cached state of " << prereq.name << " at t = " << num(c->time()) << " s ("
+      std::cerr << "reusing the cached state of " << prereq.name << " at t = " << format_double(c->time()) << " s ("
                 << file.string() << ")\n";
     }
     return c;
   }
   if (!req.quiet) {
     std::cerr << "running the prerequisite " << prereq.file << " to "
-              << (scene.start->at_end ? std::string("its end") : "t = " + num(scene.start->at) + " s") << "\n";
+              << (scene.start->at_end ? std::string("its end") : "t = " + format_double(scene.start->at) + " s") << "\n";
   }
   RunRequest pre;
   pre.plan = req.plan;
@@ -270,14 +265,14 @@ void print_result(const RunRequest& req, const Simulation& sim, const RunResult&
   const double simulated = static_cast<double>(result.steps) * sim.terms().dt;
   std::printf("%s: %lld steps to t = %s s, %zu particles (%lld removed), %.2f s wall, %.3g M particle-steps/s, "
               "%.3g x real time -> %s\n",
-              req.scene().name.c_str(), static_cast<long long>(result.steps), num(sim.time()).c_str(),
+              req.scene().name.c_str(), static_cast<long long>(result.steps), format_double(sim.time()).c_str(),
               sim.state().size(), static_cast<long long>(sim.removed()), wall,
               wall > 0 ? result.particle_steps / wall / 1e6 : 0.0, wall > 0 ? simulated / wall : 0.0,
               req.out_dir.string().c_str());
   if (summary.contains("analysis") && summary["analysis"].contains("deposit")) {
     const nlohmann::json& d = summary["analysis"]["deposit"];
     std::printf("deposit at t = %s s: length %.1f m, max thickness %.1f m (paper at 18 s: %.1f m, %.1f m)%s\n",
-                num(d["time"].get<double>()).c_str(), d["length_m"].get<double>(), d["max_thickness_m"].get<double>(),
+                format_double(d["time"].get<double>()).c_str(), d["length_m"].get<double>(), d["max_thickness_m"].get<double>(),
                 d["paper_length_m"].get<double>(), d["paper_max_thickness_m"].get<double>(),
                 d["settled"].get<bool>() ? "" : "; the head is still moving");
   }
@@ -286,7 +281,7 @@ void print_result(const RunRequest& req, const Simulation& sim, const RunResult&
     const nlohmann::json& w = it.value();
     std::printf("wall %s: first impact at %s s, peak normal force %.3g N/m, mean after impact %.3g N/m, peak base "
                 "moment %.3g N m/m, run-up %.1f m\n",
-                it.key().c_str(), num(w["impact_time"].get<double>()).c_str(), w["peak_normal_force_N_per_m"].get<double>(),
+                it.key().c_str(), format_double(w["impact_time"].get<double>()).c_str(), w["peak_normal_force_N_per_m"].get<double>(),
                 w["mean_normal_force_after_impact_N_per_m"].get<double>(), w["peak_moment_Nm_per_m"].get<double>(),
                 w["max_runup_m"].get<double>());
   }
@@ -306,7 +301,7 @@ void make_plots(const RunRequest& req) {
 int report_interrupted(const RunRequest& req, const RunLoop& loop, const RunResult& result, const Simulation& sim) {
   const fs::path ckpt = CheckpointPolicy::rolling_file(loop.checkpoints().dir());
   std::cerr << req.scene().file << ": interrupted by " << (result.signal == SIGINT ? "SIGINT" : "SIGTERM")
-            << " at t = " << num(sim.time()) << " s; the outputs so far and the checkpoint " << ckpt.string()
+            << " at t = " << format_double(sim.time()) << " s; the outputs so far and the checkpoint " << ckpt.string()
             << " are written; continue with: debrisbox " << req.scene().file << " --resume auto"
             << (req.top ? " -o " + req.out_dir.string() : std::string()) << "\n";
   return 128 + result.signal;
@@ -334,7 +329,7 @@ int finish_run(const RunRequest& req, RunLoop& loop, const RunResult& result, co
   if (result.trip) {
     std::cerr << req.scene().file << ": " << result.trip->message << "\n";
     if (loop.last_good()) {
-      std::cerr << "last good state (t = " << num(loop.last_good()->time()) << " s): " << last_good.string() << "\n";
+      std::cerr << "last good state (t = " << format_double(loop.last_good()->time()) << " s): " << last_good.string() << "\n";
     }
     return kExitWatchdog;
   }
@@ -371,7 +366,7 @@ int run_one(const RunRequest& request) {
     // left a checkpoint to continue from.
     if (cached_state(req.final_copy, req.hash())) return kExitDone;
     if (std::optional<ResumeChoice> c = newest_checkpoint(req.out_dir, req.hash(), req.end)) {
-      if (!req.quiet) std::cerr << "continuing it from " << c->file.string() << " (t = " << num(c->checkpoint.time()) << " s)\n";
+      if (!req.quiet) std::cerr << "continuing it from " << c->file.string() << " (t = " << format_double(c->checkpoint.time()) << " s)\n";
       req.resume = std::move(c);
     }
   }
@@ -407,8 +402,8 @@ RunRequest top_request(const RunOptions& options, const ScenePlan& plan) {
   const double start = scene.start ? scene.start->at : 0.0;
   if (options.until) {
     if (!(*options.until > start)) {
-      throw SceneError(options.scene_file, "--until", "a time after the start (" + num(start) + " s)",
-                       num(*options.until) + " s");
+      throw SceneError(options.scene_file, "--until", "a time after the start (" + format_double(start) + " s)",
+                       format_double(*options.until) + " s");
     }
     req.end = *options.until;
   }
@@ -439,7 +434,7 @@ int run_command(const RunOptions& options) {
     std::cerr << "error: " << e.what() << "\n";
     if (const auto c = newest_checkpoint(req.out_dir, plan.hash(), req.end)) {
       std::cerr << "the outputs written before are complete; once that is fixed, continue from " << c->file.string()
-                << " (t = " << num(c->checkpoint.time()) << " s) with: debrisbox " << options.scene_file
+                << " (t = " << format_double(c->checkpoint.time()) << " s) with: debrisbox " << options.scene_file
                 << " --resume auto" << (options.output_dir.empty() ? "" : " -o " + options.output_dir) << "\n";
     }
     return kExitFailure;

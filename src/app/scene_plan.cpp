@@ -5,54 +5,24 @@
 #include <filesystem>
 #include <limits>
 
+#include "common/format.h"
 #include "io/content_hash.h"
-#include "model/particle_generator.h"
 #include "scene/scene_error.h"
 #include "version.h"
 
 namespace debrisbox {
 
-ParticleState initial_state(const Scene& scene) {
-  std::vector<ParticleSpec> specs = scene.particles.list;
-  if (scene.particles.generator) {
-    std::vector<ParticleSpec> gen =
-        generate_particles(*scene.particles.generator, scene.particles.list, scene.walls, scene.file);
-    specs.insert(specs.end(), gen.begin(), gen.end());
-  }
-  ParticleState s;
-  s.resize(specs.size());
-  for (std::size_t i = 0; i < specs.size(); ++i) {
-    const ParticleSpec& p = specs[i];
-    s.x[i] = p.position.x;
-    s.y[i] = p.position.y;
-    s.vx[i] = p.velocity.x;
-    s.vy[i] = p.velocity.y;
-    s.omega[i] = p.angular_velocity;
-    s.radius[i] = p.radius;
-    s.fixed[i] = p.fixed ? 1 : 0;
-    if (p.fixed) s.vx[i] = s.vy[i] = s.omega[i] = 0.0;
-    s.set_mass_properties(i, scene.density);
-  }
-  return s;
-}
-
 namespace {
-
-std::string num(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.4g", v);
-  return b;
-}
 
 void check_step(const Scene& scene, const StepLimit& limit) {
   if (scene.time.allow_unstable_dt || !std::isfinite(limit.critical)) return;
   if (scene.time.dt > limit.allowed()) {
     throw SceneError(scene.file, "/time/dt",
-                     "a step <= " + num(limit.safe_fraction) + " x the critical step = " + num(limit.allowed()) +
-                         " s (critical 2*sqrt(m_min/K_max) = " + num(limit.critical) + " s for m_min = " +
-                         num(limit.m_min) + " kg, K_max = " + num(limit.k_max) + " N/m, damping ratio " +
-                         num(limit.zeta_max) + ")",
-                     num(scene.time.dt) + " s, " + num(scene.time.dt / limit.critical) + " x critical");
+                     "a step <= " + format_double(limit.safe_fraction, "%.4g") + " x the critical step = " + format_double(limit.allowed(), "%.4g") +
+                         " s (critical 2*sqrt(m_min/K_max) = " + format_double(limit.critical, "%.4g") + " s for m_min = " +
+                         format_double(limit.m_min, "%.4g") + " kg, K_max = " + format_double(limit.k_max, "%.4g") + " N/m, damping ratio " +
+                         format_double(limit.zeta_max, "%.4g") + ")",
+                     format_double(scene.time.dt, "%.4g") + " s, " + format_double(scene.time.dt / limit.critical, "%.4g") + " x critical");
   }
 }
 
@@ -73,8 +43,8 @@ ScenePlan plan_scene(const std::string& file, const std::vector<Override>& overr
     Scene prereq = load_scene(start.path);
     if (!start.at_end && start.at > prereq.time.end) {
       throw SceneError(reversed.back().file, "/start/at",
-                       "a time within " + start.from + "'s run (<= its /time/end = " + num(prereq.time.end) + " s)",
-                       num(start.at) + " s");
+                       "a time within " + start.from + "'s run (<= its /time/end = " + format_double(prereq.time.end, "%.4g") + " s)",
+                       format_double(start.at, "%.4g") + " s");
     }
     reversed.push_back(std::move(prereq));
   }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "model/particle_state.h"
+#include "model/scene_particles.h"
 #include "scene/load_scene.h"
 #include "scene/scene.h"
 #include "sim/model_terms.h"
@@ -26,8 +27,5 @@ struct ScenePlan {
 // Loads `file` with `overrides` (its prerequisites are loaded as their files say, without overrides),
 // builds the root's particles and checks every scene's time step. Throws SceneError.
 ScenePlan plan_scene(const std::string& file, const std::vector<Override>& overrides);
-
-// The particles a scene defines itself (list, then generator), masses set.
-ParticleState initial_state(const Scene& scene);
 
 }  // namespace debrisbox

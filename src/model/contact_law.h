@@ -2,7 +2,7 @@
 // No Box2D, no JSON: the same law serves particle-particle and particle-wall contacts;
 // only the geometry that produces (overlap, vn, vs) differs.
 //
-// Sign conventions (DESIGN §2): n points from particle i to its partner j, t = (-n.y, n.x).
+// Sign conventions (docs/design.md, "The model"): n points from particle i to its partner j, t = (-n.y, n.x).
 // vn, vs are the velocity of j's contact point relative to i's along n and t (vn < 0: approaching).
 // The returned fn is the repulsive normal force (>= 0, pushes j along +n and i along -n);
 // fs is the tangential force on j along +t (i gets -fs along t). Both particles receive the torque

@@ -8,6 +8,7 @@
 #include <optional>
 #include <random>
 
+#include "common/format.h"
 #include "scene/scene_error.h"
 
 namespace debrisbox {
@@ -18,12 +19,6 @@ constexpr int kMaxPlacementAttempts = 2000;  // per disk, before the region coun
 constexpr int kMaxRadiusRedraws = 10000;     // per disk, before the clip range counts as unusable
 constexpr double kReportedPacking = 0.5;     // a fill that random addition reaches comfortably
 constexpr double kPi = 3.14159265358979323846;
-
-std::string number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.4g", value);
-  return text;
-}
 
 // mt19937_64 is fully specified by the standard; std::*_distribution are not, so the transforms
 // are written out here to give the same disks from the same seed with every standard library.
@@ -207,8 +202,8 @@ double draw_radius(const LogNormalGenerator& g, Random& random, const std::strin
   throw SceneError(file, kPath,
                    "min_radius..max_radius to keep a usable share of the log-normal radii",
                    std::to_string(kMaxRadiusRedraws) + " successive draws outside [" +
-                       number(g.min_radius) + ", " + number(g.max_radius) + "] m (median " +
-                       number(g.median_radius) + " m, sigma " + number(g.sigma) + ")");
+                       format_double(g.min_radius, "%.4g") + ", " + format_double(g.max_radius, "%.4g") + "] m (median " +
+                       format_double(g.median_radius, "%.4g") + " m, sigma " + format_double(g.sigma, "%.4g") + ")");
 }
 
 // Boulders first, then the log-normal disks largest first: random sequential addition fills
@@ -230,7 +225,7 @@ void require_region(const LogNormalGenerator& g, const std::string& file) {
   const double w = g.region_max.x - g.region_min.x, h = g.region_max.y - g.region_min.y;
   if (!(w > 0.0 && h > 0.0)) {
     throw SceneError(file, std::string(kPath) + "/region", "a region with max > min on both axes",
-                     number(w) + " x " + number(h) + " m");
+                     format_double(w, "%.4g") + " x " + format_double(h, "%.4g") + " m");
   }
 }
 
@@ -239,8 +234,8 @@ void require_fits(const LogNormalGenerator& g, double radius, const std::string&
   const double w = g.region_max.x - g.region_min.x, h = g.region_max.y - g.region_min.y;
   if (2.0 * radius <= std::min(w, h)) return;
   throw SceneError(file, std::string(kPath) + "/" + field,
-                   "disks no wider than the region (" + number(w) + " x " + number(h) + " m)",
-                   what + " of radius " + number(radius) +
+                   "disks no wider than the region (" + format_double(w, "%.4g") + " x " + format_double(h, "%.4g") + " m)",
+                   what + " of radius " + format_double(radius, "%.4g") +
                        " m; enlarge /particles/generator/region or lower " + field);
 }
 
@@ -252,10 +247,10 @@ void require_fits(const LogNormalGenerator& g, double radius, const std::string&
   throw SceneError(
       file, kPath,
       "a region large enough for " + std::to_string(radii.size()) + " disks (needs about " +
-          number(solid / kReportedPacking) + " m^2 at packing " + number(kReportedPacking) +
-          " for their " + number(solid) + " m^2 of solid)",
+          format_double(solid / kReportedPacking, "%.4g") + " m^2 at packing " + format_double(kReportedPacking, "%.4g") +
+          " for their " + format_double(solid, "%.4g") + " m^2 of solid)",
       "only " + std::to_string(placed) + " of " + std::to_string(radii.size()) + " placed in " +
-          number(w) + " x " + number(h) + " m; enlarge /particles/generator/region or lower count");
+          format_double(w, "%.4g") + " x " + format_double(h, "%.4g") + " m; enlarge /particles/generator/region or lower count");
 }
 
 // Cells about one typical diameter wide keep a few disks per cell; the cap on the cell count

@@ -3,15 +3,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/format.h"
+
 namespace debrisbox {
 
 namespace {
-
-std::string fmt(const char* f, double a) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, a);
-  return b;
-}
 
 std::string where(std::int32_t i, double x, double y, double t) {
   char b[160];
@@ -27,8 +23,8 @@ Watchdog::Watchdog(const WatchdogSettings& settings, double critical_dt)
 std::optional<WatchdogTrip> Watchdog::check(const Simulation& sim) {
   const ParticleState& s = sim.state();
   const double t = sim.time();
-  const std::string advice = "reduce /time/dt (now " + fmt("%.3g", sim.terms().dt) + " s, critical " +
-                             fmt("%.3g", critical_dt_) + " s) or check the contact stiffness and masses";
+  const std::string advice = "reduce /time/dt (now " + format_double(sim.terms().dt, "%.3g") + " s, critical " +
+                             format_double(critical_dt_, "%.3g") + " s) or check the contact stiffness and masses";
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (!s.alive[i]) continue;
     if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || !std::isfinite(s.vx[i]) || !std::isfinite(s.vy[i]) ||
@@ -43,8 +39,8 @@ std::optional<WatchdogTrip> Watchdog::check(const Simulation& sim) {
   if (c.max_overlap_ratio > settings_.max_overlap_ratio) {
     const auto i = static_cast<std::size_t>(c.max_overlap_particle);
     WatchdogTrip trip{"overlap", c.max_overlap_particle, s.x[i], s.y[i], t, ""};
-    trip.message = "watchdog: overlap of " + fmt("%.3g", c.max_overlap_ratio) + " of the radius (limit " +
-                   fmt("%.3g", settings_.max_overlap_ratio) + ", /watchdog/max_overlap_ratio) for " +
+    trip.message = "watchdog: overlap of " + format_double(c.max_overlap_ratio, "%.3g") + " of the radius (limit " +
+                   format_double(settings_.max_overlap_ratio, "%.3g") + ", /watchdog/max_overlap_ratio) for " +
                    where(trip.particle, s.x[i], s.y[i], t) + "; the contacts are too soft for the load or the " +
                    "impact speed: raise /contact/.../kn, or " + advice;
     return trip;
@@ -79,10 +75,10 @@ std::optional<WatchdogTrip> Watchdog::check(const Simulation& sim) {
       }
     }
     WatchdogTrip trip{"energy rise", static_cast<std::int32_t>(fastest), s.x[fastest], s.y[fastest], t, ""};
-    trip.message = "watchdog: total mechanical energy rose by " + fmt("%.3g", rise) + " J/m (" +
-                   fmt("%.3g", 100.0 * rise / scale) + " % of its scale, limit " +
-                   fmt("%.3g", 100.0 * settings_.energy_tolerance) + " %) with no source; fastest is " +
-                   where(trip.particle, trip.x, trip.y, t) + " at " + fmt("%.3g", vmax) + " m/s; " + advice;
+    trip.message = "watchdog: total mechanical energy rose by " + format_double(rise, "%.3g") + " J/m (" +
+                   format_double(100.0 * rise / scale, "%.3g") + " % of its scale, limit " +
+                   format_double(100.0 * settings_.energy_tolerance, "%.3g") + " %) with no source; fastest is " +
+                   where(trip.particle, trip.x, trip.y, t) + " at " + format_double(vmax, "%.3g") + " m/s; " + advice;
     return trip;
   }
   memory_.energy_min = std::min(memory_.energy_min, total);

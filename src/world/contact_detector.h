@@ -9,7 +9,7 @@
 //
 // We use Box2D's b2BroadPhase (a dynamic AABB tree with fat boxes) directly rather than b2World: a b2World
 // with every contact disabled in PreSolve spends most of its step on islands, timers and solver set-up that
-// DEM never uses (DESIGN §3 measured it at ~2 M particle-steps/s). Each disk's proxy box is its tight box
+// DEM never uses (docs/performance.md measured it at ~2 M particle-steps/s). Each disk's proxy box is its tight box
 // (radius plus the water gap), rounded outwards to float, and fattened by Box2D (b2_aabbExtension). A proxy
 // is moved only when the tight box leaves its fat box, so a pair of disks that can touch always has
 // overlapping proxies, and the list of candidate pairs changes only on steps when some proxy moved.

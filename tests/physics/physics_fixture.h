@@ -4,7 +4,7 @@
 #include <memory>
 #include <string>
 
-#include "app/scene_plan.h"
+#include "model/scene_particles.h"
 #include "model/wall_segments.h"
 #include "scene/load_scene.h"
 #include "sim/simulation.h"
