@@ -11,11 +11,17 @@ endif()
 option(DEBRISBOX_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(DEBRISBOX_TESTS "Build the test suite" ON)
 
-# Every dependency comes from Debian 12 packages (see README).
+# Every dependency comes from Debian 12 packages (see README), and each target links exactly what its code
+# includes. (Eigen, in the set-up's package list for the least-squares fits to come, is not used by any code
+# yet, so no target finds or links it.)
 find_package(box2d 2.4 REQUIRED)
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CLI11 2.1 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(PNG REQUIRED)
+find_package(Freetype REQUIRED)
+find_package(Threads REQUIRED)
 
 set(DEBRISBOX_WARNINGS -Wall -Wextra -Werror)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
@@ -29,38 +35,64 @@ endif()
 
 configure_file(src/version.h.in ${CMAKE_BINARY_DIR}/generated/version.h @ONLY)
 
-# Crash-safe file writing, on its own so that the renderer (which does not depend on the core) uses it too.
+# The layers, each a library that links only the ones below it:
+#   debrisbox_files   crash-safe file writing (io/atomic_file), shared by the renderer and the core
+#   debrisbox_core    the simulation and what it needs: common, scene, model, world (Box2D), sim, io, analysis
+#   debrisbox_render  off-screen frames, PNG, the ffmpeg pipe (render/: OSMesa, libpng, FreeType)
+#   debrisbox_app     commands and the run: app/ and plots/, on the core and the renderer
+#   debrisbox         main.cpp: CLI11 fills the options, one call runs the command
 add_library(debrisbox_files STATIC src/io/atomic_file.cpp)
 target_include_directories(debrisbox_files PUBLIC src)
 target_compile_options(debrisbox_files PRIVATE ${DEBRISBOX_WARNINGS})
 
-file(GLOB_RECURSE DEBRISBOX_CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
-list(REMOVE_ITEM DEBRISBOX_CORE_SOURCES ${CMAKE_SOURCE_DIR}/src/main.cpp ${CMAKE_SOURCE_DIR}/src/io/atomic_file.cpp)
+set(DEBRISBOX_CORE_DIRS common scene model world sim io analysis)
+set(DEBRISBOX_CORE_SOURCES)
+foreach(dir ${DEBRISBOX_CORE_DIRS})
+  file(GLOB sources CONFIGURE_DEPENDS src/${dir}/*.cpp)
+  list(APPEND DEBRISBOX_CORE_SOURCES ${sources})
+endforeach()
+list(REMOVE_ITEM DEBRISBOX_CORE_SOURCES ${CMAKE_SOURCE_DIR}/src/io/atomic_file.cpp)
 add_library(debrisbox_core STATIC ${DEBRISBOX_CORE_SOURCES})
 target_include_directories(debrisbox_core PUBLIC src ${CMAKE_BINARY_DIR}/generated)
 target_compile_options(debrisbox_core PRIVATE ${DEBRISBOX_WARNINGS})
-target_link_libraries(debrisbox_core PUBLIC debrisbox_files box2d::box2d Eigen3::Eigen CLI11::CLI11
-                      nlohmann_json::nlohmann_json)
+target_link_libraries(debrisbox_core PUBLIC debrisbox_files box2d::box2d nlohmann_json::nlohmann_json)
+
+file(GLOB DEBRISBOX_RENDER_SOURCES CONFIGURE_DEPENDS render/*.cpp)
+add_library(debrisbox_render STATIC ${DEBRISBOX_RENDER_SOURCES})
+# `render` for "frame_worker.h"; the source root too, for "render/frame_worker.h" from src/.
+target_include_directories(debrisbox_render PUBLIC render src ${CMAKE_SOURCE_DIR})
+target_compile_options(debrisbox_render PRIVATE ${DEBRISBOX_WARNINGS})
+target_link_libraries(debrisbox_render PUBLIC debrisbox_files PkgConfig::OSMESA PNG::PNG Freetype::Freetype
+                      Threads::Threads)
+
+file(GLOB DEBRISBOX_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp src/plots/*.cpp)
+add_library(debrisbox_app STATIC ${DEBRISBOX_APP_SOURCES})
+target_compile_options(debrisbox_app PRIVATE ${DEBRISBOX_WARNINGS})
+target_link_libraries(debrisbox_app PUBLIC debrisbox_core debrisbox_render)
 
 add_executable(debrisbox src/main.cpp)
 target_compile_options(debrisbox PRIVATE ${DEBRISBOX_WARNINGS})
-target_link_libraries(debrisbox PRIVATE debrisbox_core)
+target_link_libraries(debrisbox PRIVATE debrisbox_app CLI11::CLI11)
 
 if(DEBRISBOX_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  # One executable per test family, so that CTest labels can select them:
-  #   unit    - pure functions and modules, seconds
-  #   physics - verification against analytic values, under a few minutes
-  #   scenes  - the program as a user runs it (CLI, scene files, outputs)
+  # One executable per test family, so that CTest labels can select them, each linking what it tests:
+  #   unit    - pure functions and modules, seconds (every layer: debrisbox_app)
+  #   physics - verification against analytic values (the core only)
+  #   scenes  - the program as a user runs it (CLI, scene files, outputs; the core reads its checkpoints)
   #   paper   - the paper's scenes at full size and its conclusions (about a minute)
+  set(DEBRISBOX_TEST_LINK_unit debrisbox_app)
+  set(DEBRISBOX_TEST_LINK_physics debrisbox_core)
+  set(DEBRISBOX_TEST_LINK_scenes debrisbox_core)
+  set(DEBRISBOX_TEST_LINK_paper debrisbox_core)
   foreach(family unit physics scenes paper)
     file(GLOB_RECURSE sources CONFIGURE_DEPENDS tests/${family}/*.cpp)
     if(sources)
       add_executable(${family}_tests ${sources})
       target_compile_options(${family}_tests PRIVATE ${DEBRISBOX_WARNINGS})
-      target_link_libraries(${family}_tests PRIVATE debrisbox_core GTest::gtest_main)
+      target_link_libraries(${family}_tests PRIVATE ${DEBRISBOX_TEST_LINK_${family}} GTest::gtest_main)
       target_compile_definitions(${family}_tests PRIVATE
         DEBRISBOX_EXE="$<TARGET_FILE:debrisbox>"
         DEBRISBOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -76,22 +108,4 @@ if(DEBRISBOX_TESTS)
   endforeach()
 endif()
 
-# --- renderer (render/) ---
-# Off-screen frames (OSMesa: no display, no EGL, no GPU), text through FreeType, PNG through libpng and
-# MP4 through Debian's ffmpeg (run as a child process, not linked). debrisbox_core links it publicly so that
-# the program and every test executable get it.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-find_package(PNG REQUIRED)
-find_package(Freetype REQUIRED)
-find_package(Threads REQUIRED)
-file(GLOB DEBRISBOX_RENDER_SOURCES CONFIGURE_DEPENDS render/*.cpp)
-add_library(debrisbox_render STATIC ${DEBRISBOX_RENDER_SOURCES})
-# `render` for "frame_worker.h"; the source root too, for "render/frame_worker.h" from src/.
-target_include_directories(debrisbox_render PUBLIC render src ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_options(debrisbox_render PRIVATE ${DEBRISBOX_WARNINGS})
-target_link_libraries(debrisbox_render PUBLIC debrisbox_files PkgConfig::OSMESA PNG::PNG Freetype::Freetype
-                      Threads::Threads)
-target_link_libraries(debrisbox_core PUBLIC debrisbox_render)
-# --- end renderer (render/) ---
 include(cmake/fuzz.cmake)

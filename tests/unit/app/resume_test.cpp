@@ -32,7 +32,7 @@ Checkpoint checkpoint(const std::string& hash, std::int64_t steps, const std::st
 
 bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
-TEST(Resume, NewestCheckpointHasTheMostStepsAndSkipsTheUnfit) {
+TEST(ResumeChoice, NewestCheckpointHasTheMostStepsAndSkipsTheUnfit) {
   const TempDir run("debrisbox_resume");
   const fs::path c = run / "checkpoints";
   write_checkpoint(c / "t0.1.ckpt", checkpoint(kHash, 100));
@@ -62,7 +62,7 @@ TEST(Resume, NewestCheckpointHasTheMostStepsAndSkipsTheUnfit) {
   EXPECT_FALSE(has(skipped, "t0.1.ckpt")) << skipped;  // fit, just older: not "skipped"
 }
 
-TEST(Resume, TheMostStepsWinWhereverTheFileIsListed) {
+TEST(ResumeChoice, TheMostStepsWinWhereverTheFileIsListed) {
   // Twenty checkpoints with their steps shuffled against their names: whichever order the folder lists
   // them in, only one of them has the most steps.
   const TempDir run("debrisbox_resume");
@@ -76,7 +76,7 @@ TEST(Resume, TheMostStepsWinWhereverTheFileIsListed) {
   EXPECT_EQ(best->file.filename(), "c10.ckpt");
 }
 
-TEST(Resume, AtTheEndIsStillFitHalfAStepLaterIsNot) {
+TEST(ResumeChoice, AtTheEndIsStillFitHalfAStepLaterIsNot) {
   const TempDir run("debrisbox_resume");
   write_checkpoint(run / "checkpoints" / "final.ckpt", checkpoint(kHash, 1000));  // exactly t = 1
   const auto best = newest_checkpoint(run.path(), kHash, 1.0);
@@ -86,7 +86,7 @@ TEST(Resume, AtTheEndIsStillFitHalfAStepLaterIsNot) {
   EXPECT_FALSE(newest_checkpoint(run.path(), kHash, 1.0).has_value());
 }
 
-TEST(Resume, EqualStepsAreDecidedByTheFileName) {
+TEST(ResumeChoice, EqualStepsAreDecidedByTheFileName) {
   const TempDir run("debrisbox_resume");
   // Whatever order the folder lists them in, the smaller name wins.
   write_checkpoint(run / "checkpoints" / "t0.5.ckpt", checkpoint(kHash, 500));
@@ -96,7 +96,7 @@ TEST(Resume, EqualStepsAreDecidedByTheFileName) {
   EXPECT_EQ(best->file.filename(), "auto.ckpt");
 }
 
-TEST(Resume, NothingToResumeFrom) {
+TEST(ResumeChoice, NothingToResumeFrom) {
   const TempDir run("debrisbox_resume");
   EXPECT_FALSE(newest_checkpoint(run.path(), kHash, 1.0).has_value());  // no checkpoints folder
   fs::create_directories(run / "checkpoints");
@@ -107,7 +107,7 @@ TEST(Resume, NothingToResumeFrom) {
   EXPECT_FALSE(choose_resume("auto", run / "not-yet", kHash, 1.0, true).has_value());
 }
 
-TEST(Resume, ChooseResumeTakesAFolderOrAFile) {
+TEST(ResumeChoice, ChooseResumeTakesAFolderOrAFile) {
   const TempDir run("debrisbox_resume");
   write_checkpoint(run / "checkpoints" / "t0.2.ckpt", checkpoint(kHash, 200));
   write_checkpoint(run / "checkpoints" / "t0.4.ckpt", checkpoint(kHash, 400));
@@ -127,7 +127,7 @@ TEST(Resume, ChooseResumeTakesAFolderOrAFile) {
             run / "loose");
 }
 
-TEST(Resume, ANamedFileThatCannotContinueIsASceneErrorSayingWhy) {
+TEST(ResumeChoice, ANamedFileThatCannotContinueIsASceneErrorSayingWhy) {
   const TempDir run("debrisbox_resume");
   const auto error = [&](const fs::path& what) -> SceneError {
     try {
