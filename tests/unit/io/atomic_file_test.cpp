@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+#include "../support/temp_dir.h"
 
 namespace debrisbox {
 namespace {
@@ -19,24 +20,8 @@ namespace fs = std::filesystem;
 // A fresh directory per test, removed afterwards.
 class AtomicFileTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("debrisbox_io_test_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::vector<std::string> entries(const fs::path& directory) const {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(directory))
-      names.push_back(entry.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
-  }
-
-  fs::path dir_;
+  test_support::TempDir temp_{"debrisbox_io_test"};
+  const fs::path dir_ = temp_.path();
 };
 
 TEST_F(AtomicFileTest, WritesAndReadsBack) {

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "io/atomic_file.h"
+#include "../support/temp_dir.h"
 
 namespace debrisbox {
 namespace {
@@ -17,16 +18,8 @@ namespace fs = std::filesystem;
 // A fresh directory per test, removed afterwards.
 class MappedFileTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("debrisbox_mapped_test_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  fs::path dir_;
+  test_support::TempDir temp_{"debrisbox_mapped_test"};
+  const fs::path dir_ = temp_.path();
 };
 
 TEST_F(MappedFileTest, ShowsTheBytes) {

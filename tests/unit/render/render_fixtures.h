@@ -18,6 +18,7 @@
 #include "snapshot.h"
 #include "video_encoder.h"
 #include "view.h"
+#include "../support/temp_dir.h"
 
 namespace debrisbox::render_test {
 
@@ -55,15 +56,8 @@ inline int count_non_white(const std::vector<std::uint8_t>& rgb, int width, int 
 // A fresh directory per test, removed afterwards.
 class RenderFiles : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("debrisbox_render_test_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  test_support::TempDir temp_{"debrisbox_render_test"};
+  const fs::path dir_ = temp_.path();
 };
 
 inline bool have_ffmpeg() { return VideoEncoder::on_path("ffmpeg") && VideoEncoder::on_path("ffprobe"); }
