@@ -22,6 +22,13 @@ class AtomicFileTest : public ::testing::Test {
  protected:
   test_support::TempDir temp_{"debrisbox_io_test"};
   const fs::path dir_ = temp_.path();
+
+  std::vector<std::string> entries(const fs::path& directory) const {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(directory)) names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  }
 };
 
 TEST_F(AtomicFileTest, WritesAndReadsBack) {
