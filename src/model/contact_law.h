@@ -81,4 +81,17 @@ inline ContactForce spring_dashpot_coulomb(const ContactLaw& law, ContactState& 
 // `half_cd_a_rho` = CD * a * rho_w / 2 with a = 2r the projected area per unit depth.
 inline double water_drag(double half_cd_a_rho, double v) { return -half_cd_a_rho * v * std::abs(v); }
 
+// The same drag as the step applies it, limited so that over one step it can at most stop the pair's
+// relative motion along the direction, never reverse it: `inverse_mass` is the pair's inverse effective mass
+// along that direction (1/mi + 1/mj normally, plus l^2/I for each disk tangentially), so a force f changes
+// the relative velocity by f dt inverse_mass. The explicit term k v|v| overshoots once k |v| dt inverse_mass
+// exceeds 1 (it reverses v, and beyond 2 it amplifies it: a stiff drag blows up); the cap then takes the
+// force that stops v in that step, the stiff limit of the drag's own decay. Below the cap it is the explicit
+// term exactly, so wherever the explicit term does not overshoot, nothing changes (docs/design.md).
+inline double water_drag_limited(double half_cd_a_rho, double v, double inverse_mass, double dt) {
+  const double f = water_drag(half_cd_a_rho, v);
+  if (half_cd_a_rho * std::abs(v) * dt * inverse_mass <= 1.0) return f;
+  return -v / (dt * inverse_mass);
+}
+
 }  // namespace debrisbox

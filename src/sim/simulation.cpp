@@ -70,9 +70,14 @@ namespace {
 // One law for particle-particle and particle-wall slots (only the geometry differs): the spring, dashpot
 // and Coulomb law while touching, history ended otherwise, plus the water drag, which also acts across the
 // film. Returns the normal and tangential force on the partner j.
+// The pair's inverse effective masses along n and t, which bound the drag (water_drag_limited).
+struct InverseMass {
+  double n = 0.0, t = 0.0;
+};
+
 template <bool kWater>
 inline std::pair<double, double> slot_force(const ContactLaw& law, ContactState& c, double overlap, double vn,
-                                            double vs, double dt) {
+                                            double vs, double dt, InverseMass inv) {
   double fn = 0.0, fs = 0.0;
   if (overlap > 0.0) {
     const ContactForce f = spring_dashpot_coulomb(law, c, overlap, vn, vs, dt);
@@ -82,8 +87,8 @@ inline std::pair<double, double> slot_force(const ContactLaw& law, ContactState&
     c.shear = 0.0;
   }
   if constexpr (kWater) {
-    fn += water_drag(c.drag, vn);
-    fs += water_drag(c.drag, vs);
+    fn += water_drag_limited(c.drag, vn, inv.n, dt);
+    fs += water_drag_limited(c.drag, vs, inv.t, dt);
   }
   return {fn, fs};
 }
@@ -172,6 +177,8 @@ void Simulation::pair_forces() {
   const double* vy = state_.vy.data();
   const double* w = state_.omega.data();
   const double* r = state_.radius.data();
+  [[maybe_unused]] const double* im = state_.inv_mass.data();
+  [[maybe_unused]] const double* ii = state_.inv_inertia.data();
   double* fx = fx_.data();
   double* fy = fy_.data();
   double* tq = torque_.data();
@@ -196,7 +203,12 @@ void Simulation::pair_forces() {
     const double rvx = vx[j] - vx[i], rvy = vy[j] - vy[i];
     const double vn = rvx * nx + rvy * ny;
     const double vs = -rvx * ny + rvy * nx - w[i] * li - w[j] * lj;
-    const auto [fn, fs] = slot_force<kWater>(law, c.contact, overlap, vn, vs, dt);
+    InverseMass inv;
+    if constexpr (kWater) {
+      inv.n = im[i] + im[j];
+      inv.t = inv.n + li * li * ii[i] + lj * lj * ii[j];
+    }
+    const auto [fn, fs] = slot_force<kWater>(law, c.contact, overlap, vn, vs, dt, inv);
     // Force on j: fn n + fs t, t = (-ny, nx); on i the opposite. Both get torque -fs * lever.
     const double fxj = fn * nx - fs * ny, fyj = fn * ny + fs * nx;
     fx[j] += fxj;
@@ -248,7 +260,12 @@ void Simulation::wall_forces() {
     const double li = ri - 0.5 * overlap;
     const double vn = -(state_.vx[i] * nx + state_.vy[i] * ny);
     const double vs = -(-state_.vx[i] * ny + state_.vy[i] * nx) - state_.omega[i] * li;
-    const auto [fn, fs] = slot_force<kWater>(law, c.contact, overlap, vn, vs, dt);
+    InverseMass inv;  // the wall is immobile
+    if constexpr (kWater) {
+      inv.n = state_.inv_mass[i];
+      inv.t = inv.n + li * li * state_.inv_inertia[i];
+    }
+    const auto [fn, fs] = slot_force<kWater>(law, c.contact, overlap, vn, vs, dt, inv);
     const double fxw = fn * nx - fs * ny, fyw = fn * ny + fs * nx;  // force on the wall
     fx_[i] -= fxw;
     fy_[i] -= fyw;
