@@ -49,7 +49,7 @@ add_library(debrisbox_fuzz_readers STATIC ${DEBRISBOX_FUZZ_SOURCES})
 target_include_directories(debrisbox_fuzz_readers PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}
                            ${CMAKE_BINARY_DIR}/generated)
 target_compile_options(debrisbox_fuzz_readers PRIVATE ${DEBRISBOX_WARNINGS})
-target_link_libraries(debrisbox_fuzz_readers PUBLIC debrisbox_files box2d::box2d Eigen3::Eigen
+target_link_libraries(debrisbox_fuzz_readers PUBLIC debrisbox_files box2d::box2d
                       nlohmann_json::nlohmann_json)
 
 add_custom_target(fuzz)
