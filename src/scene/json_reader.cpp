@@ -111,6 +111,36 @@ std::string IntRule::describe() const {
   return "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
 }
 
+// ---- VectorRule -------------------------------------------------------------------------------
+
+namespace {
+
+// `text` with its "{}" replaced by the number.
+std::string with_number(const std::string& text, double v) {
+  const std::size_t at = text.find("{}");
+  if (at == std::string::npos) return text;
+  return text.substr(0, at) + format_number(v) + text.substr(at + 2);
+}
+
+}  // namespace
+
+VectorRule VectorRule::point_within(double max_norm) {
+  return VectorRule{max_norm, "a point", "within {} m of the origin", "{} m from the origin"};
+}
+
+VectorRule VectorRule::speed_at_most(double max_norm) {
+  return VectorRule{max_norm, "a velocity", "of at most {} m/s", "speed {} m/s"};
+}
+
+bool VectorRule::accepts(Vec2d v) const { return std::hypot(v.x, v.y) <= max_norm; }
+
+std::string VectorRule::describe() const {
+  if (std::isinf(max_norm)) return (what.empty() ? std::string("an array") : what) + " [x, y]";
+  return (what.empty() ? std::string("an array") : what) + " [x, y] " + with_number(measure, max_norm);
+}
+
+std::string VectorRule::describe_found(Vec2d v) const { return with_number(found, std::hypot(v.x, v.y)); }
+
 // ---- JsonReader: construction, paths ----------------------------------------------------------
 
 JsonReader::JsonReader(const json& value, const std::string& file, std::string path, json* out)
@@ -317,6 +347,12 @@ Vec2d JsonReader::as_vec2(std::string_view unit) const {
   return Vec2d{c[0], c[1]};
 }
 
+Vec2d JsonReader::as_vec2(const VectorRule& rule, std::string_view unit) const {
+  const Vec2d v = as_vec2(unit);
+  if (!rule.accepts(v)) fail(rule.describe(), show(*value_) + " (" + rule.describe_found(v) + ")");
+  return v;
+}
+
 std::vector<JsonReader> JsonReader::as_array(std::size_t min_size, std::string_view what) const {
   std::string expected;
   if (!what.empty()) {
@@ -430,6 +466,19 @@ Vec2d JsonReader::vec2_or(std::string_view key, Vec2d fallback, std::string_view
     return fallback;
   }
   return c.as_vec2(unit);
+}
+
+Vec2d JsonReader::vec2(std::string_view key, const VectorRule& rule, std::string_view unit) const {
+  return child(key).as_vec2(rule, unit);
+}
+
+Vec2d JsonReader::vec2_or(std::string_view key, Vec2d fallback, const VectorRule& rule, std::string_view unit) const {
+  JsonReader c = child(key);
+  if (c.is_missing()) {
+    c.write(json::array({fallback.x, fallback.y}));
+    return fallback;
+  }
+  return c.as_vec2(rule, unit);
 }
 
 std::vector<JsonReader> JsonReader::array(std::string_view key, std::size_t min_size, std::string_view what) const {

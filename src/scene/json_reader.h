@@ -59,6 +59,26 @@ struct IntRule {
   std::string describe() const;  // "an integer >= 0", "an integer in [1, 2147483647]"
 };
 
+// Allowed length of a vector [x, y]: a point's distance from the origin, a velocity's speed.
+struct VectorRule {
+  double max_norm = std::numeric_limits<double>::infinity();
+  std::string what;     // the vector in the message: "a point", "a velocity"
+  std::string measure;  // the bound in the message: "within {} m of the origin", "of at most {} m/s"
+  std::string found;    // the length in `found`: "{} m from the origin", "speed {} m/s"
+
+  static VectorRule any() { return {}; }
+  // |[x, y]| <= max_norm (m): a point at most max_norm from the origin.
+  static VectorRule point_within(double max_norm);
+  // |[x, y]| <= max_norm (m/s): a velocity of at most that speed.
+  static VectorRule speed_at_most(double max_norm);
+
+  bool accepts(Vec2d v) const;  // the length is computed without overflow (std::hypot)
+  // "a point [x, y] within 1e+07 m of the origin"
+  std::string describe() const;
+  // The length of v as shown after the value in `found`: "1.08e+08 m from the origin".
+  std::string describe_found(Vec2d v) const;
+};
+
 class JsonReader {
  public:
   // Reader over `value` at JSON pointer `path` ("" for the document root); `file` names the scene
@@ -94,6 +114,8 @@ class JsonReader {
   bool as_bool() const;
   std::string as_string(bool non_empty = false) const;
   Vec2d as_vec2(std::string_view unit = {}) const;  // array of exactly 2 finite numbers
+  // The same, then |[x, y]| checked against `rule` (its own error names the vector and its length).
+  Vec2d as_vec2(const VectorRule& rule, std::string_view unit) const;
   // Requires an array of at least `min_size` elements; returns one reader per element.
   std::vector<JsonReader> as_array(std::size_t min_size = 0, std::string_view what = {}) const;
 
@@ -112,6 +134,8 @@ class JsonReader {
   std::string string_or(std::string_view key, const std::string& fallback, bool non_empty = false) const;
   Vec2d vec2(std::string_view key, std::string_view unit = {}) const;
   Vec2d vec2_or(std::string_view key, Vec2d fallback, std::string_view unit = {}) const;
+  Vec2d vec2(std::string_view key, const VectorRule& rule, std::string_view unit) const;
+  Vec2d vec2_or(std::string_view key, Vec2d fallback, const VectorRule& rule, std::string_view unit) const;
   std::vector<JsonReader> array(std::string_view key, std::size_t min_size = 0,
                                 std::string_view what = {}) const;
   // Missing key -> empty array (written to the output).

@@ -30,10 +30,60 @@ namespace fs = std::filesystem;
 // /time/output_interval when not given (TimeSettings has no meaningful default of its own).
 constexpr double kDefaultOutputInterval = 0.05;  // s
 
+// ---- the limits of physical sense ----
+// A value beyond one of these is a typo or a unit mistake, never a scene: refused at load (exit 2), because
+// what follows it would not be a result but minutes of work and gigabytes (a wall split into 10^8 elements, a
+// generator asked for 2^31 disks) or an overflow.
+
+// m: every point of a scene (listed disk centres, wall points, the generator region, the domain, the frame
+// window) lies within this distance of the origin. 10^4 km is more than the Earth's radius and a thousand times
+// the longest run-out of any debris flow or rock avalanche; it keeps coordinates, their differences and the
+// lengths built from them (wall edges, domain sides) far from overflow. The broad phase stays correct that far
+// out (its boxes are rounded outwards to float, where the float spacing is 1 m), only coarser.
+constexpr double kMaxCoordinate = 1e7;
+// m/s: every initial speed (listed disks, the generator's velocity). 10 km/s is about the Earth's escape
+// velocity and a hundred times the fastest rock avalanche; more is a unit mistake (mm/s for m/s).
+constexpr double kMaxSpeed = 1e4;
+// m: every radius (listed disks, the generator's clip range and median, boulders). 1 micrometre is clay, the
+// finest solid of a debris flow; 1 km is a hundred times the largest boulders. Outside [1e-6, 1e3] m a radius
+// is in the wrong unit (1000 for a millimetre-sized grain written in mm, 1e-9 for a grain in km); the range
+// also bounds the size ratio of any two disks by 10^9, which the overlap check's grid levels rely on.
+constexpr double kMinRadius = 1e-6;
+constexpr double kMaxRadius = 1e3;
+// Wall elements in the whole scene, counted in double from the points before any wall is split. The paper's
+// scenes have at most 1618; a million elements (56 bytes each, plus a broad-phase proxy, plus a force record
+// per step on a probe) is a 1000 km bed at the default 1 m, or a 10 km one at 1 cm. More is a point typed wrong
+// (x = 1.08e8 for 1.08e3) or an element length in the wrong unit, which `check` and the run would spend
+// minutes and gigabytes splitting (or an int overflow: 1e300 m in elements of 1e-300 m).
+constexpr double kMaxWallElements = 1e6;
+// Disks in the whole scene: list entries + generator count + boulders. The paper's scenes have 1005; 10^7
+// disks take gigabytes of state, contacts and broad phase, and days of simulated seconds on the development
+// machine (docs/performance.md). More (count 2147483647) would run `check` out of memory placing them.
+constexpr std::int64_t kMaxParticles = 10'000'000;
+// The largest overlap / smaller radius `particles.overlaps: "accept"` ever lets in, whatever
+// /watchdog/max_overlap_ratio (<= 2) says: the centres of two disks overlapping by r (2 - 0.1) stay at least a
+// tenth of the smaller radius apart, so that the line of centres, which gives the contact normal, is defined.
+constexpr double kMaxAcceptedOverlapRatio = 1.9;
+
 constexpr const char* kNs = "N\u00b7s/m";    // N·s/m
 constexpr const char* kNms = "N\u00b7m\u00b7s";  // N·m·s
 
 std::string show_vec(Vec2d v) { return "[" + format_number(v.x) + ", " + format_number(v.y) + "]"; }
+
+const VectorRule& point_rule() {
+  static const VectorRule rule = VectorRule::point_within(kMaxCoordinate);
+  return rule;
+}
+
+const VectorRule& speed_rule() {
+  static const VectorRule rule = VectorRule::speed_at_most(kMaxSpeed);
+  return rule;
+}
+
+// A radius in [kMinRadius, kMaxRadius] m, or at least a sibling field `lo_name` = lo when given.
+NumberRule radius_rule(double lo = kMinRadius, std::string lo_name = {}) {
+  return NumberRule::interval(lo, false, kMaxRadius, false, std::move(lo_name));
+}
 
 // ---- small readers shared by several blocks --------------------------------------------------------
 
@@ -107,9 +157,9 @@ ParticleSpec read_particle(JsonReader& e) {
   e.expect_object({"position", "radius", "velocity", "angular_velocity", "fixed"},
                   "a particle {\"position\": [x, y], \"radius\": r, ...}");
   ParticleSpec p;
-  p.position = e.vec2("position", "m");
-  p.radius = e.number("radius", NumberRule::positive(), "m");
-  p.velocity = e.vec2_or("velocity", {0.0, 0.0}, "m/s");
+  p.position = e.vec2("position", point_rule(), "m");
+  p.radius = e.number("radius", radius_rule(), "m");
+  p.velocity = e.vec2_or("velocity", {0.0, 0.0}, speed_rule(), "m/s");
   p.angular_velocity = e.number_or("angular_velocity", 0.0, NumberRule::any(), "rad/s");
   p.fixed = e.boolean_or("fixed", false);
   return p;
@@ -118,25 +168,25 @@ ParticleSpec read_particle(JsonReader& e) {
 LogNormalGenerator read_generator(const JsonReader& g) {
   LogNormalGenerator gen;
   const JsonReader region = g.object("region", {"min", "max"}, "a region {\"min\": [x, y], \"max\": [x, y]}");
-  gen.region_min = region.vec2("min", "m");
-  gen.region_max = region.vec2("max", "m");
+  gen.region_min = region.vec2("min", point_rule(), "m");
+  gen.region_max = region.vec2("max", point_rule(), "m");
   if (!(gen.region_max.x > gen.region_min.x && gen.region_max.y > gen.region_min.y)) {
     region.child("max").fail("a point [x, y] greater than region.min = " + show_vec(gen.region_min) +
                              " in both components, so that the region is not empty (m)");
   }
   gen.count = static_cast<int>(g.integer("count", IntRule::int_at_least(0)));
-  gen.min_radius = g.number("min_radius", NumberRule::positive(), "m");
-  gen.max_radius = g.number("max_radius", NumberRule::at_least(gen.min_radius, "min_radius"), "m");
+  gen.min_radius = g.number("min_radius", radius_rule(), "m");
+  gen.max_radius = g.number("max_radius", radius_rule(gen.min_radius, "min_radius"), "m");
   gen.median_radius = g.number(
       "median_radius", NumberRule::interval(gen.min_radius, false, gen.max_radius, false, "min_radius", "max_radius"),
       "m");
   gen.sigma = g.number("sigma", NumberRule::non_negative(), "standard deviation of ln r");
   gen.seed = g.uint64_or("seed", LogNormalGenerator{}.seed);
-  gen.velocity = g.vec2_or("velocity", {0.0, 0.0}, "m/s");
+  gen.velocity = g.vec2_or("velocity", {0.0, 0.0}, speed_rule(), "m/s");
   if (g.has("boulders")) {
     const JsonReader b = g.object("boulders", {"count", "radius"}, "boulders {\"count\": n, \"radius\": r}");
     gen.boulder_count = static_cast<int>(b.integer("count", IntRule::int_at_least(0)));
-    gen.boulder_radius = b.number("radius", NumberRule::positive(), "m");
+    gen.boulder_radius = b.number("radius", radius_rule(), "m");
   }
   return gen;
 }
@@ -149,7 +199,7 @@ Wall read_wall(JsonReader& w) {
   wall.closed = w.boolean_or("closed", false);
   const auto points = wall.closed ? w.array("points", 3, "an array of at least 3 points [x, y] (closed wall)")
                                   : w.array("points", 2, "an array of at least 2 points [x, y]");
-  for (const JsonReader& p : points) wall.points.push_back(p.as_vec2("m"));
+  for (const JsonReader& p : points) wall.points.push_back(p.as_vec2(point_rule(), "m"));
   for (std::size_t i = 1; i < wall.points.size(); ++i) {
     const Vec2d a = wall.points[i - 1], b = wall.points[i];
     if (a.x == b.x && a.y == b.y) {
@@ -230,8 +280,8 @@ FrameSettings read_frame_settings(const JsonReader& o) {
   fr.front_width = f.number_or("front_width", fr.front_width, NumberRule::positive(), "m");
   if (fr.view == FrameSettings::View::window) {
     const JsonReader w = f.object("window", {"min", "max"}, "an object {\"min\": [x, y], \"max\": [x, y]}");
-    fr.window_min = w.vec2("min", "m");
-    fr.window_max = w.vec2("max", "m");
+    fr.window_min = w.vec2("min", point_rule(), "m");
+    fr.window_max = w.vec2("max", point_rule(), "m");
     if (!(fr.window_max.x > fr.window_min.x && fr.window_max.y > fr.window_min.y)) {
       w.child("max").fail("a point greater than window.min in both components (m)");
     }
@@ -255,16 +305,48 @@ void read_identity(const JsonReader& r, const std::string& file, Scene& s) {
   s.density = m.number_or("density", defaults.density, NumberRule::positive(), "kg/m^3");
 }
 
+// particles.overlaps: absent = "refuse". Not written to the effective JSON when absent (record_effective_json
+// drops "refuse" too), so that the scenes written before the field existed keep their hash.
+OverlapPolicy read_overlap_policy(const JsonReader& p) {
+  const JsonReader o = p.child("overlaps");
+  if (o.is_missing()) return OverlapPolicy::refuse;
+  const std::string policy = o.as_string();
+  if (policy == "refuse") return OverlapPolicy::refuse;
+  if (policy == "accept") return OverlapPolicy::accept;
+  o.fail("\"refuse\" (listed disks must not overlap) or \"accept\" (overlaps up to /watchdog/max_overlap_ratio)");
+}
+
+// At least one particle, at most kMaxParticles; a count beyond is reported at the generator field that brings
+// the total over the limit.
+void check_particle_count(const JsonReader& p, const ParticleSource& ps) {
+  const LogNormalGenerator* gen = ps.generator ? &*ps.generator : nullptr;
+  const auto listed = static_cast<std::int64_t>(ps.list.size());
+  const std::int64_t count = gen ? gen->count : 0, boulders = gen ? gen->boulder_count : 0;
+  const std::int64_t total = listed + count + boulders;
+  if (total < 1) p.fail("at least 1 particle in total (list entries + generator count + boulder count)", "0 particles");
+  if (total <= kMaxParticles) return;
+  const std::string expected = "at most " + std::to_string(kMaxParticles) +
+                               " particles in the scene (list entries + generator count + boulder count; the paper's "
+                               "scenes have about 1000)";
+  const std::string sum = std::to_string(total) + " particles in total: " + std::to_string(listed) + " listed + " +
+                          std::to_string(count) + " generated + " + std::to_string(boulders) + " boulders";
+  if (!gen) p.child("list").fail(expected, std::to_string(listed) + " entries (" + sum + ")");
+  const bool in_count = listed + count > kMaxParticles;
+  throw SceneError(p.file(), p.key_path("generator") + (in_count ? "/count" : "/boulders/count"), expected,
+                   std::to_string(in_count ? count : boulders) + " (" + sum + ")");
+}
+
 // particles: required, except in a scene that continues another one (`start`), whose disks come from that
 // scene's state; there they would be ignored, so they are refused.
 void read_particles(const JsonReader& r, Scene& s) {
   if (r.has("particles") && r.has("start")) {
-    r.object("particles", {"list", "generator"}, "an object").fail(
+    r.object("particles", {"list", "generator", "overlaps"}, "an object").fail(
         "no particles block in a scene with /start (its disks come from the scene it starts from)",
         "a particles block");
   }
   if (r.has("start")) return;
-  const JsonReader p = r.object("particles", {"list", "generator"}, "an object with \"list\" and/or \"generator\"");
+  const JsonReader p =
+      r.object("particles", {"list", "generator", "overlaps"}, "an object with \"list\" and/or \"generator\"");
   if (!p.has("list") && !p.has("generator")) {
     p.fail("at least one of \"list\" (explicit disks) or \"generator\" (log-normal radii)");
   }
@@ -276,10 +358,43 @@ void read_particles(const JsonReader& r, Scene& s) {
                                   "a generator {\"region\", \"count\", \"median_radius\", \"sigma\", ...}");
     s.particles.generator = read_generator(g);
   }
-  const LogNormalGenerator* gen = s.particles.generator ? &*s.particles.generator : nullptr;
-  const std::int64_t total = static_cast<std::int64_t>(s.particles.list.size()) +
-                             (gen ? static_cast<std::int64_t>(gen->count) + gen->boulder_count : 0);
-  if (total < 1) p.fail("at least 1 particle in total (list entries + generator count + boulder count)", "0 particles");
+  s.particles.overlaps = read_overlap_policy(p);
+  check_particle_count(p, s.particles);
+}
+
+// A wall's edges and the elements they split into, as build_wall_segments (src/model/wall_segments.cpp) will
+// split them: each edge into max(1, ceil(length / element_length - 1e-9)) elements. In double, before
+// anything is split, so that no count can overflow or take time.
+struct WallSplit {
+  double length = 0.0;    // m, all edges
+  double elements = 0.0;
+};
+
+WallSplit wall_split(const Wall& w) {
+  WallSplit split;
+  const std::size_t n = w.points.size();
+  const std::size_t edges = w.closed ? n : n - 1;
+  for (std::size_t e = 0; e < edges; ++e) {
+    const Vec2d a = w.points[e], b = w.points[(e + 1) % n];
+    const double len = std::hypot(b.x - a.x, b.y - a.y);
+    split.length += len;
+    split.elements += std::max(1.0, std::ceil(len / w.element_length - 1e-9));
+  }
+  return split;
+}
+
+// The scene's walls split into at most kMaxWallElements elements; `total` counts them up to this wall.
+void check_wall_elements(const JsonReader& w, const Wall& wall, double& total) {
+  const WallSplit split = wall_split(wall);
+  total += split.elements;
+  if (total <= kMaxWallElements) return;
+  const JsonReader el = w.child("element_length");
+  const std::string what = el.is_missing() ? "nothing (the default " + format_number(wall.element_length) + " m"
+                                           : JsonReader::show(el.value()) + " (m";
+  el.fail("an element length that splits the scene's walls into at most " + format_number(kMaxWallElements) +
+              " elements (each edge into ceil(length / element_length)): raise element_length or check the points",
+          what + ": this wall's " + format_number(split.length) + " m of edges make " + format_number(split.elements) +
+              " elements, " + format_number(total) + " in the scene up to it)");
 }
 
 std::vector<Wall> read_geometry(const JsonReader& r) {
@@ -287,8 +402,10 @@ std::vector<Wall> read_geometry(const JsonReader& r) {
   std::vector<Wall> out;
   std::map<std::string, std::size_t> names;
   auto walls = g.array_or_empty("walls");
+  double elements = 0.0;
   for (std::size_t i = 0; i < walls.size(); ++i) {
     Wall wall = read_wall(walls[i]);
+    check_wall_elements(walls[i], wall, elements);
     const auto [it, inserted] = names.emplace(wall.name, i);
     if (!inserted) {
       walls[i].child("name").fail("a wall name not used by another wall",
@@ -384,8 +501,8 @@ AnalysisSettings read_analysis(const JsonReader& a) {
 
 Domain read_domain(const JsonReader& d) {
   Domain dom;
-  dom.min = d.vec2("min", "m");
-  dom.max = d.vec2("max", "m");
+  dom.min = d.vec2("min", point_rule(), "m");
+  dom.max = d.vec2("max", point_rule(), "m");
   if (!(dom.max.x > dom.min.x && dom.max.y > dom.min.y)) {
     d.child("max").fail("a point [x, y] greater than domain.min = " + show_vec(dom.min) + " in both components (m)");
   }
@@ -465,20 +582,45 @@ void check_times(const json& root, const std::string& file, const Scene& s,
   }
 }
 
+// "overlap with /particles/list/J by D m (centre distance C m, radii A + B m)", with `ratio` after D when given.
+std::string show_overlap(const Scene& s, const ListOverlap& hit, std::optional<double> ratio = std::nullopt) {
+  const ParticleSpec& a = s.particles.list[hit.k];
+  const ParticleSpec& b = s.particles.list[hit.j];
+  return "overlap with /particles/list/" + std::to_string(hit.j) + " by " + format_number(hit.overlap) + " m" +
+         (ratio ? " = " + format_number(*ratio) + " of the smaller radius" : std::string()) + " (centre distance " +
+         format_number(hit.distance) + " m, radii " + format_number(a.radius) + " + " + format_number(b.radius) + " m)";
+}
+
+// particles.overlaps "refuse": no overlap at all; "accept": none beyond the watchdog's limit, which would stop
+// the run at its first look, nor beyond kMaxAcceptedOverlapRatio.
 void check_list_overlaps(const std::string& file, const Scene& s) {
-  const auto hit = first_overlap(s.particles.list);
-  if (!hit) return;
-  const ParticleSpec& a = s.particles.list[hit->k];
-  const ParticleSpec& b = s.particles.list[hit->j];
-  throw SceneError(file, "/particles/list/" + std::to_string(hit->k), "a disk that does not overlap any other listed disk",
-                   "overlap with /particles/list/" + std::to_string(hit->j) + " by " + format_number(hit->overlap) +
-                       " m (centre distance " + format_number(hit->distance) + " m, radii " + format_number(a.radius) +
-                       " + " + format_number(b.radius) + " m)");
+  if (s.particles.overlaps == OverlapPolicy::refuse) {
+    const auto hit = first_overlap(s.particles.list);
+    if (!hit) return;
+    throw SceneError(file, "/particles/list/" + std::to_string(hit->k),
+                     "a disk that does not overlap any other listed disk",
+                     show_overlap(s, *hit));
+  }
+  const double limit = std::min(s.watchdog.max_overlap_ratio, kMaxAcceptedOverlapRatio);
+  const ListOverlaps o = list_overlaps(s.particles.list, limit);
+  if (!o.beyond_limit) return;
+  const std::string why = s.watchdog.max_overlap_ratio <= kMaxAcceptedOverlapRatio
+                              ? " (/watchdog/max_overlap_ratio: the watchdog would stop the run at its first check)"
+                              : " (closer centres leave the contact normal undefined)";
+  throw SceneError(file, "/particles/list/" + std::to_string(o.largest->k),
+                   "an overlap with any other listed disk of at most " + format_number(limit) +
+                       " of the smaller radius" + why,
+                   show_overlap(s, *o.largest, o.largest_ratio));
 }
 
 // The effective scene as canonical JSON, and the same without what does not change the results (its
 // identity, which the scene hash is computed from).
-void record_effective_json(const json& effective, Scene& s) {
+// particles.overlaps "refuse" (the default) is left out, given or not, so that it never changes the hash of a scene.
+void record_effective_json(json effective, Scene& s) {
+  const auto particles = effective.find("particles");
+  if (particles != effective.end() && particles->is_object() && particles->value("overlaps", "") == "refuse") {
+    particles->erase("overlaps");
+  }
   s.canonical_json = effective.dump(-1, ' ', false, json::error_handler_t::replace);
   json identity = effective;
   if (identity.contains("output") && identity["output"].is_object()) identity["output"].erase("checkpoint_every");

@@ -36,9 +36,14 @@ struct LogNormalGenerator {
   Vec2d velocity;          // m/s, given to every generated disk
 };
 
+// What the loader does with listed disks that overlap (scene `particles.overlaps`): refuse them (the default),
+// or accept overlaps up to what the law means (a heap settled by another code; docs/scene-format.md).
+enum class OverlapPolicy { refuse, accept };
+
 struct ParticleSource {
   std::vector<ParticleSpec> list;             // ids 0 .. list.size()-1, in file order
   std::optional<LogNormalGenerator> generator;  // ids after the list
+  OverlapPolicy overlaps = OverlapPolicy::refuse;
 };
 
 // A named polyline of wall elements. Each polyline edge is split into equal elements no longer

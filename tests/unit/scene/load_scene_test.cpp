@@ -566,7 +566,7 @@ TEST(SceneErrors, GeneratorMinRadiusAboveMaxRadius) {
     "contact": {"particle_particle": {"kn": 1e6, "ks": 5e5, "mu": 0.5, "restitution": 0.5}},
     "time": {"dt": 1e-4, "end": 1}})");
   EXPECT_EQ(e.json_path(), "/particles/generator/max_radius");
-  EXPECT_EQ(e.expected(), "a number >= min_radius = 0.6 (m)");
+  EXPECT_EQ(e.expected(), "a number >= min_radius = 0.6 and <= 1000 (m)");
   EXPECT_EQ(e.found(), "0.15");
 }
 
