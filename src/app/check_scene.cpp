@@ -5,10 +5,14 @@
 #include <cstdio>
 #include <iostream>
 #include <limits>
+#include <optional>
+#include <string>
 
 #include "app/run_scene.h"
 #include "app/scene_plan.h"
+#include "common/format.h"
 #include "model/wall_segments.h"
+#include "scene/list_overlap.h"
 #include "scene/scene_error.h"
 
 namespace debrisbox {
@@ -18,6 +22,13 @@ namespace {
 // The development machine's measured throughput for a dense granular flow (README, benchmark), used
 // only to turn the cost into a rough wall-time estimate.
 constexpr double kNominalParticleStepsPerSecond = 5e6;
+
+// Warning thresholds (docs/scene-format.md, "What check warns about").
+// The explicit drag term k v|v| changes a pair's relative velocity by the fraction k v dt / m_eff in one step:
+// near 1 it reverses the motion it damps (the explicit update overshoots), so warn well before, at 0.1.
+constexpr double kMaxDragStepFraction = 0.1;
+// Largest / smallest radius: the step is set by the smallest disk and the broad phase slows with the size mix.
+constexpr double kMaxSizeRatio = 10.0;
 
 void print_class(const char* name, const InteractionClass& c, double m_small, double m_large, bool wall) {
   std::printf("  %-18s Kn %.4g N/m, Ks %.4g N/m, mu %.4g, ", name, c.kn, c.ks, c.mu);
@@ -118,6 +129,149 @@ void print_time_and_cost(const Scene& s, const StepLimit& lim, std::size_t parti
               cost / kNominalParticleStepsPerSecond, kNominalParticleStepsPerSecond / 1e6);
 }
 
+// ---- hazards a user can see before running: figures, then warnings ----
+
+// The largest speed a disk plausibly reaches: the largest initial speed plus the free-fall speed sqrt(2 g h)
+// over the height h from the highest mobile disk down to the lowest point of the domain along gravity (a disk
+// falling further has left the domain). An upper estimate: the speed of a disk falling freely from its start.
+struct PlausibleSpeed {
+  double initial = 0.0;      // m/s
+  double fall_height = 0.0;  // m
+  double fall = 0.0;         // m/s
+  double total() const { return initial + fall; }
+};
+
+PlausibleSpeed plausible_speed(const Scene& s, const ParticleState& p, const Domain& d) {
+  PlausibleSpeed v;
+  const double g = std::hypot(s.gravity.x, s.gravity.y);
+  // Height along -gravity; the domain's lowest corner along gravity.
+  const auto up = [&](double x, double y) { return g > 0.0 ? -(x * s.gravity.x + y * s.gravity.y) / g : 0.0; };
+  double top = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!p.mobile(i)) continue;
+    v.initial = std::max(v.initial, std::hypot(p.vx[i], p.vy[i]));
+    top = std::max(top, up(p.x[i], p.y[i]));
+  }
+  const double bottom = std::min({up(d.min.x, d.min.y), up(d.min.x, d.max.y), up(d.max.x, d.min.y), up(d.max.x, d.max.y)});
+  v.fall_height = std::max(0.0, top - bottom);
+  v.fall = std::sqrt(2.0 * g * v.fall_height);
+  return v;
+}
+
+// The fastest impact on a wall that a disk of radius r stops within the watchdog's overlap limit: undamped,
+// (1/2) m v^2 = (1/2) Kn (limit r)^2, so v = (limit r) sqrt(Kn / m); the same for every r, since m ~ r^2.
+double wall_stop_speed(const Scene& s, double r) {
+  const double m = s.density * M_PI * r * r;
+  return s.watchdog.max_overlap_ratio * r * std::sqrt(s.particle_wall.kn / m);
+}
+
+// k v dt / m_eff for the two smallest disks (m_eff = m/2, the lightest pair) at speed v, k = CD (2r) rho_w / 2.
+struct DragStep {
+  double k = 0.0;          // kg/m^2
+  double m_eff = 0.0;      // kg/m
+  double fraction = 0.0;
+};
+
+DragStep drag_step(const Scene& s, double r, double v) {
+  DragStep d;
+  d.k = ModelTerms::from_scene(s).half_drag_factor(r);
+  d.m_eff = 0.5 * s.density * M_PI * r * r;
+  d.fraction = d.k * v * s.time.dt / d.m_eff;
+  return d;
+}
+
+void print_speeds(const Scene& s, const PlausibleSpeed& v, double r_lo) {
+  std::printf("plausible speed: %.4g m/s (largest initial %.4g m/s + free fall sqrt(2 g h) %.4g m/s over h = %.4g m, "
+              "from the highest disk to the domain's lowest point along gravity)\n",
+              v.total(), v.initial, v.fall, v.fall_height);
+  if (s.water) {
+    const DragStep d = drag_step(s, r_lo, v.total());
+    std::printf("water drag: k v dt / m_eff %.3g for the two smallest disks at that speed (k = CD (2r) rho_w / 2 = %.4g "
+                "kg/m^2, m_eff %.4g kg/m; warning above %.3g)\n",
+                d.fraction, d.k, d.m_eff, kMaxDragStepFraction);
+  }
+  if (s.walls.empty()) return;
+  std::printf("wall impact: a disk hitting a wall stops within the overlap limit (%.3g of its radius) up to %.4g m/s "
+              "(undamped estimate (limit r) sqrt(Kn/m) with the particle-wall Kn, the same for every radius)\n",
+              s.watchdog.max_overlap_ratio, wall_stop_speed(s, r_lo));
+}
+
+// The root scene's listed disks with particles.overlaps "accept": how much they overlap at the start.
+std::optional<ListOverlaps> initial_overlaps(const ScenePlan& plan) {
+  const Scene& root = plan.chain.front();
+  if (root.particles.overlaps != OverlapPolicy::accept) return std::nullopt;
+  return list_overlaps(root.particles.list);
+}
+
+double initial_elastic_energy(const ScenePlan& plan, const ListOverlaps& o) {
+  return 0.5 * plan.chain.front().particle_particle.kn * o.overlap_squared_sum;
+}
+
+std::string overlap_pair(const ListOverlaps& o) {
+  return "/particles/list/" + std::to_string(o.largest->k) + " and /particles/list/" + std::to_string(o.largest->j);
+}
+
+void print_overlaps(const ScenePlan& plan, const std::optional<ListOverlaps>& o) {
+  if (!o) return;
+  std::printf("initial overlaps (particles.overlaps \"accept\"%s): %zu pairs", plan.chain.size() > 1 ? ", root scene" : "",
+              o->pairs);
+  if (o->largest) {
+    std::printf(", largest %.4g of the smaller radius (%s, %.4g m)", o->largest_ratio, overlap_pair(*o).c_str(),
+                o->largest->overlap);
+  }
+  std::printf(", initial elastic energy sum Kn delta^2/2 = %.4g J/m\n", initial_elastic_energy(plan, *o));
+}
+
+std::optional<std::string> drag_warning(const Scene& s, const ParticleRanges& r, const PlausibleSpeed& v) {
+  if (!s.water || !(v.total() > 0.0)) return std::nullopt;
+  const DragStep d = drag_step(s, r.r_lo, v.total());
+  if (!(d.fraction > kMaxDragStepFraction)) return std::nullopt;
+  const double dt = kMaxDragStepFraction * d.m_eff / (d.k * v.total());
+  return "water drag: at the plausible speed " + format_double(v.total(), "%.4g") + " m/s the explicit drag term changes " +
+         "the relative velocity of the two smallest disks (r " + format_double(r.r_lo, "%.4g") + " m, k = CD (2r) rho_w / 2 = " +
+         format_double(d.k, "%.4g") + " kg/m^2, m_eff " + format_double(d.m_eff, "%.4g") + " kg/m) by k v dt / m_eff = " +
+         format_double(d.fraction, "%.3g") + " of itself in one step (above " + format_double(kMaxDragStepFraction, "%.3g") +
+         "): reduce /time/dt to " + format_double(dt, "%.3g") + " s or less, or raise the smallest radius";
+}
+
+std::optional<std::string> impact_warning(const Scene& s, const ParticleRanges& r, const PlausibleSpeed& v) {
+  if (s.walls.empty()) return std::nullopt;
+  const double stop = wall_stop_speed(s, r.r_lo);
+  if (!(v.total() > stop)) return std::nullopt;
+  const double m = s.density * M_PI * r.r_lo * r.r_lo;
+  const double kn = m * std::pow(v.total() / (s.watchdog.max_overlap_ratio * r.r_lo), 2);
+  return "wall impact: the plausible speed " + format_double(v.total(), "%.4g") + " m/s is above " +
+         format_double(stop, "%.4g") + " m/s, the fastest impact on a wall that stops within /watchdog/max_overlap_ratio = " +
+         format_double(s.watchdog.max_overlap_ratio, "%.3g") + " (undamped estimate): raise /contact/particle_wall/kn to " +
+         format_double(kn, "%.3g") + " N/m or more, or expect the watchdog to stop the run at such an impact";
+}
+
+std::optional<std::string> size_warning(const ParticleRanges& r) {
+  if (!(r.r_hi > kMaxSizeRatio * r.r_lo)) return std::nullopt;
+  return "size ratio: the largest disk (r " + format_double(r.r_hi, "%.4g") + " m) is " +
+         format_double(r.r_hi / r.r_lo, "%.3g") + " times the smallest (r " + format_double(r.r_lo, "%.4g") +
+         " m), above " + format_double(kMaxSizeRatio, "%.3g") + ": the time step is set by the smallest disk and the " +
+         "broad phase slows with the size mix; narrow the radii (the generator's min_radius, max_radius, boulders) " +
+         "unless the mix is the point";
+}
+
+std::optional<std::string> overlap_warning(const ScenePlan& plan, const std::optional<ListOverlaps>& o) {
+  if (!o || o->pairs == 0) return std::nullopt;
+  return "initial overlaps: " + std::to_string(o->pairs) + " pairs of listed disks overlap, up to " +
+         format_double(o->largest_ratio, "%.3g") + " of the smaller radius (" + overlap_pair(*o) + "); their springs " +
+         "hold " + format_double(initial_elastic_energy(plan, *o), "%.4g") + " J/m, which the first steps release " +
+         "as motion (the watchdog counts it in its total): settle the heap under this scene's contact law first, or " +
+         "lower the overlaps, if the start must be at rest";
+}
+
+void print_warnings(const ScenePlan& plan, const ParticleRanges& r, const PlausibleSpeed& v,
+                    const std::optional<ListOverlaps>& o) {
+  const Scene& s = plan.scene();
+  for (const auto& w : {drag_warning(s, r, v), impact_warning(s, r, v), size_warning(r), overlap_warning(plan, o)}) {
+    if (w) std::printf("warning: %s\n", w->c_str());
+  }
+}
+
 }  // namespace
 
 int check_command(const std::string& scene_file, const std::vector<Override>& overrides) {
@@ -142,6 +296,11 @@ int check_command(const std::string& scene_file, const std::vector<Override>& ov
   print_class("particle-wall", s.particle_wall, r.m_lo, r.m_hi, true);
   print_terms(s);
   print_time_and_cost(s, plan.limits.back(), p.size());
+  const PlausibleSpeed v = plausible_speed(s, p, scene_domain(s, p));
+  print_speeds(s, v, r.r_lo);
+  const std::optional<ListOverlaps> overlaps = initial_overlaps(plan);
+  print_overlaps(plan, overlaps);
+  print_warnings(plan, r, v, overlaps);
   return kExitDone;
 }
 

@@ -21,6 +21,7 @@ RunLoop::RunLoop(Simulation& sim, const Scene& scene, std::string scene_hash, Do
       hash_(std::move(scene_hash)),
       domain_(domain),
       watchdog_(scene.watchdog, critical_dt),
+      departures_(sim, domain),
       end_steps_(end_steps),
       out_every_(std::max<std::int64_t>(1, std::llround(scene.time.output_interval / scene.time.dt))),
       checkpoints_(scene, out_dir / "checkpoints", sim.time_origin(), sim.steps(), end_steps, checkpoint_every) {
@@ -59,7 +60,9 @@ void RunLoop::save_loop(BinaryWriter& out) const {
   out.u8(m.started ? 1 : 0);
   out.f64(m.energy_min);
   out.f64(m.kinetic_peak);
+  out.f64(m.elastic_peak);
   out.u8(stopped_ ? 1 : 0);
+  departures_.save(out);
 }
 
 void RunLoop::restore_loop(BinaryReader& in) {
@@ -67,8 +70,10 @@ void RunLoop::restore_loop(BinaryReader& in) {
   m.started = in.u8() != 0;
   m.energy_min = in.f64();
   m.kinetic_peak = in.f64();
+  m.elastic_peak = in.f64();
   watchdog_.restore(m);
   stopped_ = in.u8() != 0;
+  departures_.restore(in);
 }
 
 Checkpoint RunLoop::capture() const {
@@ -91,6 +96,10 @@ void RunLoop::write_checkpoint(const fs::path& path) {
 }
 
 bool RunLoop::check(RunResult& result) {
+  if ((result.trip = departures_.record(sim_))) {
+    result.end = RunResult::End::watchdog;
+    return false;
+  }
   const std::int64_t gone = sim_.remove_outside(domain_.min, domain_.max);
   if (gone > 0) {
     alive_ -= gone;

@@ -1,8 +1,8 @@
 // The run loop of one scene, as a list of stages: step the simulation; tell the observers that watch every
 // step; at the watchdog's cadence remove the particles that left the domain and let the watchdog look; at
 // output rows tell every observer and check the scene's stop condition; write a checkpoint when one is due
-// (checkpoint_policy.h). The loop's own state (the watchdog's memory, whether the stop condition was met) is
-// saved with the observers', so a resumed run continues exactly.
+// (checkpoint_policy.h). The loop's own state (the watchdog's memory, the departures so far, whether the stop
+// condition was met) is saved with the observers', so a resumed run continues exactly.
 #pragma once
 
 #include <filesystem>
@@ -16,6 +16,7 @@
 #include "app/checkpoint_policy.h"
 #include "io/checkpoint.h"
 #include "scene/scene.h"
+#include "sim/departures.h"
 #include "sim/simulation.h"
 #include "sim/watchdog.h"
 
@@ -58,6 +59,7 @@ class RunLoop {
   // The state at the last output row the watchdog passed (simulation only), for last_good.ckpt.
   const std::optional<Checkpoint>& last_good() const { return last_good_; }
   const CheckpointPolicy& checkpoints() const { return checkpoints_; }
+  const Departures& departures() const { return departures_; }
 
  private:
   bool is_row(std::int64_t k) const { return k % out_every_ == 0 || k == end_steps_; }
@@ -73,6 +75,7 @@ class RunLoop {
   std::string hash_;
   Domain domain_;
   Watchdog watchdog_;
+  Departures departures_;
   std::int64_t end_steps_, out_every_;
   CheckpointPolicy checkpoints_;
   std::vector<std::unique_ptr<Observer>> observers_;

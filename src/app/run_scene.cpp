@@ -59,25 +59,6 @@ struct StartState {
   std::vector<WallHistory> walls;
 };
 
-// Default domain: the box of the walls and the root's initial particles, widened on every side by half
-// its larger side (at least 10 m), so that a particle leaving it has clearly left the scene.
-Domain scene_domain(const Scene& scene, const ParticleState& root) {
-  if (scene.domain) return *scene.domain;
-  double lx = std::numeric_limits<double>::infinity(), ly = lx, hx = -lx, hy = -lx;
-  const auto take = [&](double x, double y, double r) {
-    lx = std::min(lx, x - r);
-    ly = std::min(ly, y - r);
-    hx = std::max(hx, x + r);
-    hy = std::max(hy, y + r);
-  };
-  for (const Wall& w : scene.walls) {
-    for (const Vec2d& p : w.points) take(p.x, p.y, 0.0);
-  }
-  for (std::size_t i = 0; i < root.size(); ++i) take(root.x[i], root.y[i], root.radius[i]);
-  const double margin = std::max(10.0, 0.5 * std::max(hx - lx, hy - ly));
-  return Domain{{lx - margin, ly - margin}, {hx + margin, hy + margin}};
-}
-
 std::string provenance(const RunRequest& req) {
   const Scene& s = req.scene();
   return std::string("debrisbox ") + kVersion + ", scene " + s.name + " (" + s.file + ", hash " + req.hash() + ")";
@@ -222,6 +203,16 @@ nlohmann::json watchdog_json(const RunResult& result, const fs::path& last_good)
           {"y", t.y},           {"time", t.time},     {"message", t.message},   {"last_good_checkpoint", last_good.string()}};
 }
 
+// The particles that left the domain: how many, and the first 100 with where, when and how fast.
+nlohmann::json departures_json(const Departures& departures) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const Departure& d : departures.list()) {
+    if (list.size() == 100) break;
+    list.push_back({{"particle", d.particle}, {"time", d.time}, {"x", d.x}, {"y", d.y}, {"speed_m_per_s", d.speed}});
+  }
+  return {{"count", departures.list().size()}, {"first", list}, {"energy_bound_J_per_m", departures.energy_bound()}};
+}
+
 // What describes this process rather than the results: a resumed run differs here, and only here.
 nlohmann::json process_json(const RunRequest& req, const RunResult& result, const Simulation& sim) {
   const double wall = result.wall_seconds;
@@ -312,6 +303,7 @@ int finish_run(const RunRequest& req, RunLoop& loop, const RunResult& result, co
   const fs::path checkpoints = loop.checkpoints().dir();
   const fs::path last_good = result.trip && loop.last_good() ? checkpoints / "last_good.ckpt" : fs::path();
   nlohmann::json summary = summary_json(req, sim, result, last_good);
+  summary["particles"]["departures"] = departures_json(loop.departures());
   nlohmann::json process = process_json(req, result, sim);
   loop.finish(summary, process);
   summary["process"] = process;

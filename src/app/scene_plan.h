@@ -28,4 +28,9 @@ struct ScenePlan {
 // builds the root's particles and checks every scene's time step. Throws SceneError.
 ScenePlan plan_scene(const std::string& file, const std::vector<Override>& overrides);
 
+// The scene's domain (particles whose centre leaves it are removed): /domain when given, else the box of the
+// walls and the root's initial particles, widened on every side by half its larger side (at least 10 m), so
+// that a particle leaving it has clearly left the scene. What a run uses, and what `check` estimates with.
+Domain scene_domain(const Scene& scene, const ParticleState& root);
+
 }  // namespace debrisbox

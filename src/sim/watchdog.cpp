@@ -49,18 +49,18 @@ std::optional<WatchdogTrip> Watchdog::check(const Simulation& sim) {
   e.elastic = c.elastic_energy;
   const double total = e.total();
   if (!memory_.started) {
-    memory_ = {true, total, e.kinetic};
+    memory_ = {true, total, e.kinetic, e.elastic};
     return std::nullopt;
   }
-  memory_.kinetic_peak = std::max(memory_.kinetic_peak, e.kinetic);
-  // Scale of the energy in play: the largest kinetic energy seen, the elastic energy now, and a floor of
-  // a millimetre's fall of every particle (so a system at rest does not trip on round-off).
+  // Scale of the energy in play, from the checks passed so far (not from this state: a blow-up must not
+  // raise its own threshold): the largest kinetic and elastic energies seen, and a floor of a millimetre's
+  // fall of every particle (so a system at rest does not trip on round-off).
   double floor = 0.0;
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (s.mobile(i)) floor += s.mass[i];
   }
   floor *= std::hypot(sim.terms().gravity.x, sim.terms().gravity.y) * 1e-3;
-  const double scale = std::max({memory_.kinetic_peak, e.elastic, floor});
+  const double scale = std::max({memory_.kinetic_peak, memory_.elastic_peak, floor});
   const double rise = total - memory_.energy_min;
   if (rise > settings_.energy_tolerance * scale) {
     // Point at the fastest particle: where the instability shows first.
@@ -82,6 +82,8 @@ std::optional<WatchdogTrip> Watchdog::check(const Simulation& sim) {
     return trip;
   }
   memory_.energy_min = std::min(memory_.energy_min, total);
+  memory_.kinetic_peak = std::max(memory_.kinetic_peak, e.kinetic);
+  memory_.elastic_peak = std::max(memory_.elastic_peak, e.elastic);
   return std::nullopt;
 }
 

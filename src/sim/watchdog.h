@@ -4,7 +4,9 @@
 //  - an overlap above max_overlap_ratio of the smaller radius (contacts far too soft, or dt too large);
 //  - total mechanical energy (kinetic + gravitational + elastic) rising above its running minimum by
 //    more than energy_tolerance of its scale. With only dissipative terms besides springs and gravity,
-//    that energy can only fall; a rise means the integration is unstable.
+//    that energy can only fall; a rise means the integration is unstable. The scale is what earlier checks
+//    saw (the largest kinetic and elastic energies, a floor of a millimetre's fall of every disk), never
+//    the state being judged, so a blow-up cannot raise its own threshold.
 #pragma once
 
 #include <optional>
@@ -27,7 +29,8 @@ struct WatchdogTrip {
 struct WatchdogMemory {
   bool started = false;
   double energy_min = 0.0;
-  double kinetic_peak = 0.0;
+  double kinetic_peak = 0.0;  // the largest kinetic energy of the checks passed so far
+  double elastic_peak = 0.0;  // the largest elastic energy of the checks passed so far
 };
 
 class Watchdog {
