@@ -23,6 +23,9 @@ HORIZONTAL = (math.cos(THETA), math.sin(THETA))  # world horizontal (downstream)
 BOX_WIDTH = 30.0
 SLOPE_LENGTH = 1500.0
 
+# The bed and the box are ground: their right side (walking along the points) is solid, so that a disk
+# driven behind the face is pushed back out as by a thick wall (docs/scene-format.md, solid_side). The dam
+# is a thin wall: crossing it stops the run.
 TABLE1_PP = {"kn": 9.0e6, "ks": 3.0e6, "mu": 0.1, "eta_n": 2.0e3, "eta_s": 1.0e3}
 TABLE1_PW = {"kn": 9.0e6, "ks": 3.0e6, "mu": 0.1, "restitution": 0.05}
 # Table 1's Kn is soft for the speeds these flows reach: a 0.15 m disk meeting another at 40 m/s overlaps
@@ -90,7 +93,7 @@ compaction = {
         "region": {"min": [0, 0], "max": [BOX_WIDTH, 28]}, "count": 1000,
         "median_radius": 0.3, "sigma": 0.3, "min_radius": 0.15, "max_radius": 0.75, "seed": 1984,
         "boulders": {"count": 5, "radius": 1.0}}},
-    "geometry": {"walls": [{"name": "box", "points": [[0, 40], [0, 0], [BOX_WIDTH, 0], [BOX_WIDTH, 40]]}]},
+    "geometry": {"walls": [{"name": "box", "points": [[0, 40], [0, 0], [BOX_WIDTH, 0], [BOX_WIDTH, 40]], "solid_side": "right"}]},
     "contact": {"particle_particle": TABLE1_PP, "particle_wall": TABLE1_PW},
     "damping": {"translational": 5000, "rotational": 500},
     "stop": {"kinetic_energy_per_particle": 1.0, "after": 2.0},
@@ -116,7 +119,7 @@ def flow_scene(name, wet):
                        "60 m, then has a 3 m bump every 60 m up to 600 m (see scenes/tools/make_paper_scenes.py).",
         "start": {"from": "compaction.json", "at": "end", "clock": 0.0},
         "gravity": GRAVITY_SLOPE,
-        "geometry": {"walls": [{"name": "slope", "points": points(rough_slope())}]},
+        "geometry": {"walls": [{"name": "slope", "points": points(rough_slope()), "solid_side": "right"}]},
         "contact": {"particle_particle": TABLE1_PP, "particle_wall": TABLE1_PW},
         "time": {"dt": 2.5e-4, "end": 20.0, "output_interval": 0.05},
         "domain": {"min": [-50, -200], "max": [SLOPE_LENGTH + 50, 400]},
@@ -140,7 +143,7 @@ wall_impact = {
     "start": {"from": "debris_flow.json", "at": 6.5},
     "gravity": GRAVITY_SLOPE,
     "geometry": {"walls": [
-        {"name": "slope", "points": points(rough_slope())},
+        {"name": "slope", "points": points(rough_slope()), "solid_side": "right"},
         {"name": "dam", "points": points([wall_base, wall_top]), "record_forces": True, "element_length": 1.0}]},
     "contact": {"particle_particle": TABLE1_PP, "particle_wall": TABLE1_PW},
     "water": WATER,
@@ -162,7 +165,7 @@ deposition = {
                    "particles that have entered the plane (paper section 5).",
     "start": {"from": "debris_flow.json", "at": 6.5},
     "gravity": GRAVITY_SLOPE,
-    "geometry": {"walls": [{"name": "bed", "points": points(rough_slope(KINK_X) + [plain_end])}]},
+    "geometry": {"walls": [{"name": "bed", "points": points(rough_slope(KINK_X) + [plain_end]), "solid_side": "right"}]},
     "contact": {"particle_particle": TABLE1_PP, "particle_wall": TABLE1_PW},
     "water": WATER,
     "time": {"dt": 2.5e-4, "end": 18.0, "output_interval": 0.05},

@@ -25,6 +25,7 @@ RunLoop::RunLoop(Simulation& sim, const Scene& scene, std::string scene_hash, Do
       end_steps_(end_steps),
       out_every_(std::max<std::int64_t>(1, std::llround(scene.time.output_interval / scene.time.dt))),
       checkpoints_(scene, out_dir / "checkpoints", sim.time_origin(), sim.steps(), end_steps, checkpoint_every) {
+  sim_.watch_overlaps(scene.watchdog.max_overlap_ratio);
   alive_ = sim_.alive_count();
   fixed_ = std::count(sim_.state().fixed.begin(), sim_.state().fixed.end(), std::uint8_t{1});
 }
@@ -95,15 +96,20 @@ void RunLoop::write_checkpoint(const fs::path& path) {
   debrisbox::write_checkpoint(path, capture());
 }
 
+// First what the step saw (a wall crossed, an overlap past the limit: the watchdog reports it), then a
+// departure that no energy explains, then the watchdog's look at the state.
 bool RunLoop::check(RunResult& result) {
-  if ((result.trip = departures_.record(sim_))) {
+  if (!sim_.event()) result.trip = departures_.record(sim_);
+  if (result.trip) {
     result.end = RunResult::End::watchdog;
     return false;
   }
-  const std::int64_t gone = sim_.remove_outside(domain_.min, domain_.max);
-  if (gone > 0) {
-    alive_ -= gone;
-    watchdog_.rebase();  // their energy left with them
+  if (!sim_.event()) {
+    const std::int64_t gone = sim_.remove_outside(domain_.min, domain_.max);
+    if (gone > 0) {
+      alive_ -= gone;
+      watchdog_.rebase();  // their energy left with them
+    }
   }
   result.trip = watchdog_.check(sim_);
   if (!result.trip) return true;
@@ -139,7 +145,7 @@ RunResult RunLoop::run(bool fresh) {
     result.particle_steps += static_cast<double>(alive_);
     const std::int64_t k = sim_.steps();
     const bool row = is_row(k);
-    if ((row || watchdog_.due(k)) && !check(result)) break;
+    if ((row || watchdog_.due(k) || sim_.event()) && !check(result)) break;
     if (row) record_row();
     if (checkpoints_.due(k)) {
       const CheckpointPolicy::Due due = checkpoints_.take(k);

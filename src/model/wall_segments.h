@@ -17,6 +17,8 @@ struct WallSegment {
   std::int32_t next = -1; // segment sharing the end point, -1 if none
   std::int32_t wall = 0;  // index of the scene wall (polyline) it belongs to
   bool records = false;   // its wall records forces (a wall probe): the step keeps its force and moment
+  // +1: disks belong on its left (from start to end), the right is solid; -1: the other way; 0: a thin wall.
+  std::int8_t open = 0;
 
   double bx() const { return ax + ux * length; }
   double by() const { return ay + uy * length; }
@@ -48,6 +50,29 @@ inline bool closest_point_owned(const WallSegment& s, const std::vector<WallSegm
   out.cx = s.ax + s.ux * proj;
   out.cy = s.ay + s.uy * proj;
   return true;
+}
+
+// How deep a disk's centre is behind the face of a solid-sided element (> 0), within the element's extent;
+// 0 when it is on the open side, beyond the element's ends, or the element is a thin wall.
+inline double depth_behind(const WallSegment& s, double px, double py) {
+  if (s.open == 0) return 0.0;
+  const double side = s.open * (s.ux * (py - s.ay) - s.uy * (px - s.ax));
+  if (side >= 0.0) return 0.0;
+  const double along = (px - s.ax) * s.ux + (py - s.ay) * s.uy;
+  return along > 0.0 && along < s.length ? -side : 0.0;
+}
+
+// Whether a disk's centre, moving in a straight line by (dx, dy) to (px, py) in the last step, crossed the
+// segment: its side of the segment's line changed, at a point within the segment. A wall is a line with no
+// thickness, so a centre through it has tunnelled: the spring now pushes the disk out on the far side.
+inline bool centre_crossed(const WallSegment& s, double px, double py, double dx, double dy) {
+  const double side_now = s.ux * (py - s.ay) - s.uy * (px - s.ax);
+  const double side_before = side_now - (s.ux * dy - s.uy * dx);
+  if ((side_before >= 0.0) == (side_now >= 0.0)) return false;
+  const double t = side_before / (side_before - side_now);  // where along the step the line was crossed
+  const double qx = px - dx * (1.0 - t), qy = py - dy * (1.0 - t);
+  const double along = (qx - s.ax) * s.ux + (qy - s.ay) * s.uy;
+  return along >= 0.0 && along <= s.length;
 }
 
 }  // namespace debrisbox

@@ -191,8 +191,20 @@ LogNormalGenerator read_generator(const JsonReader& g) {
   return gen;
 }
 
+// solid_side: absent = a thin wall. Not written to the effective JSON when absent, so that the scenes
+// written before the field existed keep their hash.
+Wall::Solid read_solid_side(const JsonReader& w) {
+  const JsonReader c = w.child("solid_side");
+  if (c.is_missing()) return Wall::Solid::none;
+  const std::string side = c.as_string();
+  if (side == "left") return Wall::Solid::left;
+  if (side == "right") return Wall::Solid::right;
+  c.fail("\"left\" or \"right\": the side of the polyline, walking from its first point to its last, that is solid "
+         "(leave it out for a thin wall)");
+}
+
 Wall read_wall(JsonReader& w) {
-  w.expect_object({"name", "points", "closed", "record_forces", "element_length"},
+  w.expect_object({"name", "points", "closed", "record_forces", "element_length", "solid_side"},
                   "a wall {\"name\": ..., \"points\": [[x, y], ...], ...}");
   Wall wall;
   wall.name = w.string("name", true);
@@ -218,6 +230,7 @@ Wall read_wall(JsonReader& w) {
   }
   wall.record_forces = w.boolean_or("record_forces", false);
   wall.element_length = w.number_or("element_length", Wall{}.element_length, NumberRule::positive(), "m");
+  wall.solid_side = read_solid_side(w);
   return wall;
 }
 

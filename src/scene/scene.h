@@ -54,6 +54,11 @@ struct Wall {
   bool closed = false;         // join the last point back to the first
   bool record_forces = false;  // keep the force on every element (wall probe)
   double element_length = 1.0; // m
+  // Which side of the polyline (walking from its first point to its last) is solid ground: none for a thin
+  // wall (a dam), which a disk must never cross; right or left for a bed or a box, whose solid side pushes
+  // back a disk whose centre got behind its face, as a thick wall would, instead of letting it through.
+  enum class Solid { none, left, right };
+  Solid solid_side = Solid::none;
 };
 
 // One interaction class (particle-particle or particle-wall).

@@ -170,6 +170,7 @@ template <bool kWater>
 void Simulation::pair_forces() {
   const double dt = terms_.dt;
   const double reach = reach_;
+  const double watched = watched_ratio_;
   const ContactLaw& law = terms_.particle_particle.law;
   const double* x = state_.x.data();
   const double* y = state_.y.data();
@@ -199,6 +200,7 @@ void Simulation::pair_forces() {
       ny = dy / d;
     }
     const double overlap = touch - d;
+    if (overlap > watched * std::min(r[i], r[j])) [[unlikely]] note_overlap(c.i, c.j, false, overlap);
     const double li = r[i] - 0.5 * overlap, lj = r[j] - 0.5 * overlap;
     const double rvx = vx[j] - vx[i], rvy = vy[j] - vy[i];
     const double vn = rvx * nx + rvy * ny;
@@ -224,6 +226,7 @@ template <bool kWater, bool kRecord>
 void Simulation::wall_forces() {
   const double dt = terms_.dt;
   const double reach = reach_;
+  const double watched = watched_ratio_;
   const ContactLaw& law = terms_.particle_wall.law;
   if constexpr (kRecord) {
     std::fill(seg_fx_.begin(), seg_fx_.end(), 0.0);
@@ -237,6 +240,11 @@ void Simulation::wall_forces() {
     const auto k = static_cast<std::size_t>(c.seg);
     const WallSegment& s = segments_[k];
     const double px = state_.x[i], py = state_.y[i], ri = state_.radius[i];
+    // A thin wall: the last step moved the centre by dt v (leapfrog: v is the velocity it moved with), which
+    // must not have crossed the element.
+    if (s.open == 0 && centre_crossed(s, px, py, dt * state_.vx[i], dt * state_.vy[i])) [[unlikely]] {
+      note_crossing(c.i, c.seg);
+    }
     // n from the particle to the wall's closest point; the wall plays partner j, at rest.
     WallGap g;
     if (!owned_gap(s, segments_, px, py, g)) {
@@ -244,18 +252,29 @@ void Simulation::wall_forces() {
       c.contact.shear = 0.0;
       continue;
     }
-    const double far = ri + reach;
-    if (g.d2 >= far * far) {
-      c.contact.shear = 0.0;
-      continue;
-    }
-    const double d = std::sqrt(g.d2);
-    double nx = -s.uy, ny = s.ux;  // centre exactly on the segment: push along the left normal
-    if (d > 0.0) {
-      nx = g.dx / d;
-      ny = g.dy / d;
+    double d, nx, ny;
+    const double depth = depth_behind(s, px, py);  // > 0 only behind a solid-sided element's face
+    if (depth > 0.0) [[unlikely]] {
+      d = -depth;  // the overlap exceeds the radius, and n points into the solid: pushed back out
+      nx = s.open * s.uy;
+      ny = -s.open * s.ux;
+    } else {
+      const double far = ri + reach;
+      if (g.d2 >= far * far) {
+        c.contact.shear = 0.0;
+        continue;
+      }
+      d = std::sqrt(g.d2);
+      // Centre exactly on the element: pushed to its right (a thin wall), or out of the solid.
+      nx = s.open == 0 ? -s.uy : s.open * s.uy;
+      ny = s.open == 0 ? s.ux : -s.open * s.ux;
+      if (d > 0.0) {
+        nx = g.dx / d;
+        ny = g.dy / d;
+      }
     }
     const double overlap = ri - d;
+    if (overlap > watched * ri) [[unlikely]] note_overlap(c.i, c.seg, true, overlap);
     if (c.contact.shear == 0.0 && overlap > 0.0) [[unlikely]] carry_across_joint(slot, end, segments_, state_, reach);
     const double li = ri - 0.5 * overlap;
     const double vn = -(state_.vx[i] * nx + state_.vy[i] * ny);
@@ -321,6 +340,41 @@ void Simulation::integrate() {
   }
 }
 
+// Cold paths of the force loops: keep the first event only.
+void Simulation::note_overlap(std::int32_t i, std::int32_t partner, bool wall, double overlap) {
+  if (event_) return;
+  const auto ui = static_cast<std::size_t>(i), uj = static_cast<std::size_t>(partner);
+  // The smaller disk is the one named (its radius is the ratio's denominator).
+  const bool j_smaller = !wall && state_.radius[uj] < state_.radius[ui];
+  const std::size_t who = j_smaller ? uj : ui;
+  StepEvent e;
+  e.kind = StepEvent::Kind::deep_overlap;
+  e.particle = static_cast<std::int32_t>(who);
+  e.partner = j_smaller ? i : partner;
+  e.partner_is_wall = wall;
+  e.time = time();
+  e.x = state_.x[who];
+  e.y = state_.y[who];
+  e.speed = std::hypot(state_.vx[who], state_.vy[who]);
+  e.ratio = overlap / state_.radius[who];
+  event_ = e;
+}
+
+void Simulation::note_crossing(std::int32_t i, std::int32_t segment) {
+  if (event_) return;
+  const auto ui = static_cast<std::size_t>(i);
+  StepEvent e;
+  e.kind = StepEvent::Kind::wall_crossing;
+  e.particle = i;
+  e.partner = segment;
+  e.partner_is_wall = true;
+  e.time = time();
+  e.x = state_.x[ui];
+  e.y = state_.y[ui];
+  e.speed = std::hypot(state_.vx[ui], state_.vy[ui]);
+  event_ = e;
+}
+
 std::int64_t Simulation::remove_outside(Vec2d lo, Vec2d hi) {
   std::int64_t count = 0;
   for (std::size_t i = 0; i < state_.size(); ++i) {
@@ -367,7 +421,9 @@ ContactMeasure Simulation::measure_contacts() const {
     const auto i = static_cast<std::size_t>(c.i);
     SegmentPoint cp;
     if (!closest_point_owned(segments_[static_cast<std::size_t>(c.seg)], segments_, s.x[i], s.y[i], cp)) continue;
-    const double overlap = s.radius[i] - std::hypot(cp.cx - s.x[i], cp.cy - s.y[i]);
+    const WallSegment& seg = segments_[static_cast<std::size_t>(c.seg)];
+    const double depth = depth_behind(seg, s.x[i], s.y[i]);
+    const double overlap = s.radius[i] + (depth > 0.0 ? depth : -std::hypot(cp.cx - s.x[i], cp.cy - s.y[i]));
     if (!(overlap > 0.0)) continue;
     note(overlap, s.radius[i], terms_.particle_wall.law.kn, terms_.particle_wall.law.ks, c.contact.shear, c.i);
   }

@@ -3,7 +3,9 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "model/particle_state.h"
@@ -38,6 +40,21 @@ struct EnergyMeasure {
   double total() const { return kinetic + potential + elastic; }
 };
 
+// What a step saw that cannot wait for the watchdog's next look: a disk's centre crossing a wall element
+// (tunnelling), or an overlap deeper than the watched limit (watch_overlaps), which a fast disk can reach and
+// leave between two looks. The first one is kept; the run loop checks after every step whether there is one.
+struct StepEvent {
+  enum class Kind { wall_crossing, deep_overlap };
+  Kind kind = Kind::wall_crossing;
+  std::int32_t particle = -1;
+  std::int32_t partner = -1;  // the wall element, or the other disk
+  bool partner_is_wall = false;
+  double time = 0.0;          // s
+  double x = 0.0, y = 0.0;    // m, the particle's centre
+  double speed = 0.0;         // m/s, the particle's
+  double ratio = 0.0;         // deep_overlap: overlap / the smaller radius (a wall: / the disk's radius)
+};
+
 class Simulation {
  public:
   // `time0` is the simulated time of `state`; `step0` the steps already taken since time0's origin
@@ -51,6 +68,10 @@ class Simulation {
   std::vector<WallHistory> wall_history() const;
 
   void step();
+
+  // Every step, an overlap above `max_ratio` of the smaller radius becomes a StepEvent (off by default).
+  void watch_overlaps(double max_ratio) { watched_ratio_ = max_ratio; }
+  const std::optional<StepEvent>& event() const { return event_; }
 
   double time() const { return time_origin_ + static_cast<double>(steps_) * terms_.dt; }
   double time_origin() const { return time_origin_; }
@@ -87,6 +108,8 @@ class Simulation {
   void integrate();
   void init_pair(PairSlot& p) const;
   void init_wall(WallSlot& w) const;
+  void note_overlap(std::int32_t i, std::int32_t partner, bool wall, double ratio);
+  void note_crossing(std::int32_t i, std::int32_t segment);
 
   ModelTerms terms_;
   std::vector<WallSegment> segments_;
@@ -97,6 +120,8 @@ class Simulation {
   std::int64_t steps_;
   std::int64_t removed_ = 0;
   double reach_ = 0.0;  // water gap
+  double watched_ratio_ = std::numeric_limits<double>::infinity();
+  std::optional<StepEvent> event_;
   std::vector<double> fx_, fy_, torque_;
   std::vector<double> seg_fx_, seg_fy_, seg_moment_;
   std::vector<double> seg_base_x_, seg_base_y_;  // base point of each segment's wall

@@ -15,6 +15,38 @@ std::string where(std::int32_t i, double x, double y, double t) {
   return b;
 }
 
+// The partner of a step event: "wall element #k (/geometry/walls/w)" or "particle #j".
+std::string partner(const Simulation& sim, const StepEvent& e) {
+  if (!e.partner_is_wall) return "particle #" + std::to_string(e.partner);
+  const int wall = sim.segments()[static_cast<std::size_t>(e.partner)].wall;
+  return "wall element #" + std::to_string(e.partner) + " (/geometry/walls/" + std::to_string(wall) + ")";
+}
+
+// A disk through a wall: nothing can be trusted after it. The spring stops a disk of mass m at speed v
+// within its radius r (undamped) only if Kn >= m v^2 / r^2.
+WatchdogTrip crossing_trip(const Simulation& sim, const StepEvent& e, const std::string& advice) {
+  const ParticleState& s = sim.state();
+  const auto i = static_cast<std::size_t>(e.particle);
+  const double kn = s.mass[i] * e.speed * e.speed / (s.radius[i] * s.radius[i]);
+  WatchdogTrip trip{"wall crossed", e.particle, e.x, e.y, e.time, ""};
+  trip.message = "watchdog: the centre of " + where(e.particle, e.x, e.y, e.time) + ", moving at " +
+                 format_double(e.speed, "%.4g") + " m/s, crossed " + partner(sim, e) +
+                 ": it passed through the wall (tunnelling), which the contact spring could not stop within the " +
+                 "disk's radius; raise /contact/particle_wall/kn to at least m v^2 / r^2 = " +
+                 format_double(kn, "%.3g") + " N/m for this disk, or " + advice;
+  return trip;
+}
+
+WatchdogTrip overlap_trip(const Simulation& sim, const StepEvent& e, double limit, const std::string& advice) {
+  WatchdogTrip trip{"overlap", e.particle, e.x, e.y, e.time, ""};
+  trip.message = "watchdog: overlap of " + format_double(e.ratio, "%.3g") + " of the radius (limit " +
+                 format_double(limit, "%.3g") + ", /watchdog/max_overlap_ratio) of " +
+                 where(e.particle, e.x, e.y, e.time) + " with " + partner(sim, e) + " at " +
+                 format_double(e.speed, "%.4g") + " m/s; the contacts are too soft for the load or the impact " +
+                 "speed: raise /contact/.../kn, or " + advice;
+  return trip;
+}
+
 }  // namespace
 
 Watchdog::Watchdog(const WatchdogSettings& settings, double critical_dt)
@@ -25,6 +57,10 @@ std::optional<WatchdogTrip> Watchdog::check(const Simulation& sim) {
   const double t = sim.time();
   const std::string advice = "reduce /time/dt (now " + format_double(sim.terms().dt, "%.3g") + " s, critical " +
                              format_double(critical_dt_, "%.3g") + " s) or check the contact stiffness and masses";
+  if (const auto& e = sim.event()) {  // seen by the step itself, before this look
+    return e->kind == StepEvent::Kind::wall_crossing ? crossing_trip(sim, *e, advice)
+                                                     : overlap_trip(sim, *e, settings_.max_overlap_ratio, advice);
+  }
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (!s.alive[i]) continue;
     if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || !std::isfinite(s.vx[i]) || !std::isfinite(s.vy[i]) ||

@@ -1,6 +1,9 @@
 // The stability watchdog: stops a run that has gone wrong, saying which particle, where, when,
 // and what to change. Checks every `check_every` steps (cheap against the step itself):
 //  - a non-finite position, velocity or spin;
+//  - what the step itself saw since the last look (Simulation::event): a disk's centre through a wall element
+//    (tunnelling), or an overlap above max_overlap_ratio (watched every step, so that a fast disk cannot
+//    pass through another between two looks);
 //  - an overlap above max_overlap_ratio of the smaller radius (contacts far too soft, or dt too large);
 //  - total mechanical energy (kinetic + gravitational + elastic) rising above its running minimum by
 //    more than energy_tolerance of its scale. With only dissipative terms besides springs and gravity,
@@ -18,7 +21,7 @@
 namespace debrisbox {
 
 struct WatchdogTrip {
-  std::string reason;      // "non-finite state", "overlap", "energy rise"
+  std::string reason;      // "wall crossed", "non-finite state", "overlap", "energy rise", "implausible departure"
   std::int32_t particle = -1;
   double x = 0.0, y = 0.0; // m
   double time = 0.0;       // s

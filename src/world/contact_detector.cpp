@@ -166,9 +166,44 @@ void ContactDetector::update(const ParticleState& state, double dt) {
     return moved_[i] && !bp_->tree.TestOverlap(proxy_[i], segment_proxy_[static_cast<std::size_t>(w.seg)]);
   };
   std::erase_if(wall_pairs_, gone_wall);
+  for (std::int32_t i : moved_list_) {
+    const auto ui = static_cast<std::size_t>(i);
+    const double step2 = (state.vx[ui] * state.vx[ui] + state.vy[ui] * state.vy[ui]) * dt * dt;
+    if (step2 >= state.radius[ui] * state.radius[ui]) [[unlikely]] add_swept_segments(state, ui, dt);
+  }
   merge_changes();
   for (std::int32_t i : moved_list_) moved_[static_cast<std::size_t>(i)] = 0;
   state_ = nullptr;
+}
+
+// A disk that moved at least its radius in the last step may have jumped over a wall element that neither
+// its old nor its new fat box overlaps: every element that the box of its whole path overlaps becomes a
+// candidate, so that the force loop's crossing test sees it (a slower disk's path stays within its radius of
+// where it is, hence inside its box). Such slots stay until the proxy next moves; they touch nothing unless
+// they would have been found anyway.
+void ContactDetector::add_swept_segments(const ParticleState& state, std::size_t i, double dt) {
+  const double r = state.radius[i] + reach_ + kSlack;
+  const double x0 = state.x[i] - dt * state.vx[i], y0 = state.y[i] - dt * state.vy[i];
+  b2AABB path;
+  path.lowerBound.Set(floor_float(std::min(x0, state.x[i]) - r), floor_float(std::min(y0, state.y[i]) - r));
+  path.upperBound.Set(ceil_float(std::max(x0, state.x[i]) + r), ceil_float(std::max(y0, state.y[i]) + r));
+  struct Collect {
+    const b2BroadPhase* tree;
+    ContactDetector* self;
+    std::int32_t particle;
+    bool QueryCallback(std::int32_t proxy) {
+      const auto tag = reinterpret_cast<std::uintptr_t>(tree->GetUserData(proxy));
+      if ((tag & kSegmentTag) == 0) return true;  // a disk
+      WallSlot w;
+      w.i = particle;
+      w.seg = static_cast<std::int32_t>((tag & ~kSegmentTag) - 1);
+      if (!std::binary_search(self->wall_pairs_.begin(), self->wall_pairs_.end(), w, wall_less)) {
+        self->new_wall_pairs_.push_back(w);
+      }
+      return true;
+    }
+  } collect{&bp_->tree, this, static_cast<std::int32_t>(i)};
+  bp_->tree.Query(&collect, path);
 }
 
 void ContactDetector::merge_changes() {

@@ -84,6 +84,7 @@ class ContactDetector {
   void add_pair(std::uintptr_t a, std::uintptr_t b);
   void merge_changes();
   void tight_box(const ParticleState& s, std::size_t i, float box[4]) const;
+  void add_swept_segments(const ParticleState& state, std::size_t i, double dt);
 
   std::unique_ptr<BroadPhase> bp_;
   double reach_;
