@@ -184,6 +184,7 @@ void print_speeds(const Scene& s, const PlausibleSpeed& v, double r_lo) {
   std::printf("plausible speed: %.4g m/s (largest initial %.4g m/s + free fall sqrt(2 g h) %.4g m/s over h = %.4g m, "
               "from the highest disk to the domain's lowest point along gravity)\n",
               v.total(), v.initial, v.fall, v.fall_height);
+  if (!std::isfinite(r_lo)) return;  // no mobile disk: nothing to drag or to stop
   if (s.water) {
     const DragStep d = drag_step(s, r_lo, v.total());
     std::printf("water drag: k v dt / m_eff %.3g for the two smallest disks at that speed (k = CD (2r) rho_w / 2 = %.4g "

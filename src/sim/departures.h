@@ -5,9 +5,12 @@
 //
 // The bound is the scene's energy at the start of the run, all of which one particle could at most receive:
 // the kinetic and elastic energy plus the work gravity can do on every particle down to the lowest point of
-// the domain. Only dissipative terms act besides (dashpots, friction, drag, damping), so a particle of mass m
-// can never reach v^2 > 2 E / m. Loose for big scenes (then the watchdog's energy check catches blow-ups
-// first), exact in the sense that nothing above it can be physics.
+// the domain; and, for the particle judged, the work gravity did on it beyond that point (it is seen outside
+// only at the next look, possibly further down: a disk falling out through the bottom). Only dissipative
+// terms act besides (dashpots, friction, drag, damping), so a particle of mass m found where gravity has done
+// the work w per unit mass beyond the lowest corner can never reach v^2 > 2 (E / m + w). Loose for big scenes
+// (then the watchdog's energy check catches blow-ups first), exact in the sense that nothing above it can be
+// physics.
 #pragma once
 
 #include <cstdint>

@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace debrisbox {
@@ -225,6 +227,29 @@ TEST(WallSegments, ClosedRectangleOutsideOneContactInsideCornerTwoInBothOrientat
     EXPECT_GT(outside, 500);  // both kinds were sampled
     EXPECT_GT(corner, 50);
   }
+}
+
+// Segments are linked by 32-bit indices: an edge that would split into more elements than that is refused with
+// std::length_error before anything is allocated (the loader refuses far fewer, 1e6, for scenes; this guards
+// callers that build walls themselves). Counted in double: 1e300 / 1e-300 is infinite, not an int overflow.
+TEST(WallSegments, EdgeOfMoreElementsThanAnIndexCanHoldIsALengthError) {
+  for (const auto& [len, el] : {std::pair{1e300, 1e-300}, std::pair{1e300, 1.0}, std::pair{1.0, 1e-300}}) {
+    SCOPED_TRACE(std::to_string(len) + " m in " + std::to_string(el) + " m elements");
+    Wall w = polyline({{0, 0}, {len, 0}}, el);
+    w.name = "slope";
+    try {
+      build_wall_segments({w});
+      ADD_FAILURE() << "expected std::length_error";
+    } catch (const std::length_error& e) {
+      EXPECT_NE(std::string(e.what()).find("wall \"slope\": an edge of "), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("more than the 2.14748e+09 a scene can hold"), std::string::npos) << e.what();
+    }
+  }
+  // A second wall counts from the elements before it, and is refused alike.
+  EXPECT_THROW(build_wall_segments({polyline({{0, 0}, {1, 0}}, 1.0), polyline({{0, 0}, {1e300, 0}}, 1.0)}),
+               std::length_error);
+  // Far below: a 100 m wall in 1 mm elements is built, 1e5 elements.
+  EXPECT_EQ(build_wall_segments({polyline({{0, 0}, {100, 0}}, 1e-3)}).size(), 100000u);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "app/scene_plan.h"
+#include "common/format.h"
 #include "scene/load_scene.h"
 #include "sim/simulation.h"
 
@@ -260,6 +261,110 @@ TEST(Watchdog, MemoryRestoredFromACheckpointContinuesTheEnergyCheck) {
   EXPECT_EQ(a->message, b->message);
   // A watchdog that was not restored only records on its first check: the rise would go unseen.
   EXPECT_FALSE(Watchdog(scene.watchdog, kCritical).check(*at_2_5(scene, kicked)).has_value());
+}
+
+// The energy scale comes from the checks already passed, never from the state being judged. The formula before
+// (before commit f9f421c) took max(kinetic peak including this state, elastic energy of this state, floor): a
+// blow-up that multiplies the kinetic energy by F between two checks then rises by (F - 1) E0 against a scale
+// of F E0, a ratio (F - 1) / F < 1 whatever F, so with a tolerance of 1 (100 %) no kinetic blow-up could ever
+// trip. With the scale from the passed checks (E0) the same jump is a rise of F - 1 times the scale.
+TEST(Watchdog, BlowUpCannotRaiseItsOwnThreshold) {
+  Scene scene = two_disks();
+  scene.watchdog.energy_tolerance = 1.0;
+  ParticleState moving = initial_state(scene);
+  moving.vx[1] = 2.0;  // E0 = 628 J/m, far above the floor (3.85 J/m)
+  const double e0 = 0.5 * moving.mass[1] * 4.0;
+  // Velocities x 10 at the next check: kinetic energy x F = 100, the rise 99 E0. The old scale would be 100 E0
+  // (rise 99 % of it, under the 100 % tolerance: passed); the new one is E0 (9900 %: tripped).
+  Watchdog w(scene.watchdog, kCritical);
+  ASSERT_FALSE(w.check(*at_2_5(scene, moving)).has_value());
+  ParticleState blown = moving;
+  blown.vx[1] *= 10.0;
+  const auto trip = w.check(*at_2_5(scene, blown));
+  ASSERT_TRUE(trip.has_value());
+  EXPECT_EQ(trip->reason, "energy rise");
+  EXPECT_EQ(trip->particle, 1);
+  EXPECT_CONTAINS(trip->message, "rose by " + format_double(99.0 * e0, "%.3g") + " J/m (9.9e+03 % of its scale, limit 100 %)");
+  // A tripped check leaves the memory as it was: the blow-up is not a peak.
+  EXPECT_EQ(w.memory().kinetic_peak, e0);
+  // A legitimate slowdown and the same energy again pass (the rise is measured from the running minimum).
+  Watchdog calm(scene.watchdog, kCritical);
+  ASSERT_FALSE(calm.check(*at_2_5(scene, moving)).has_value());
+  ASSERT_FALSE(calm.check(*at_2_5(scene, moving)).has_value());
+}
+
+// The same for the elastic energy: the old scale took the elastic energy of the state being judged.
+TEST(Watchdog, DeepeningOverlapCannotRaiseItsOwnThreshold) {
+  Scene scene = two_disks();
+  scene.watchdog.energy_tolerance = 1.0;
+  // #0 (r 0.1) and #1 (r 0.2) side by side at rest: overlap 0.01 m (elastic Kn d^2 / 2 = 50 J/m), then 0.05 m
+  // (1250 J/m, 0.5 of the smaller radius: below the overlap limit). Rise 1200 J/m: 0.96 of the old scale (the
+  // 1250 J/m judged), 24 times the new one (50 J/m, the peak of the passed check).
+  ParticleState s = initial_state(scene);
+  s.x[1] = 0.29;
+  Watchdog w(scene.watchdog, kCritical);
+  ASSERT_FALSE(w.check(*at_2_5(scene, s)).has_value());
+  EXPECT_NEAR(w.memory().elastic_peak, 50.0, 1e-9);
+  s.x[1] = 0.25;
+  const auto trip = w.check(*at_2_5(scene, s));
+  ASSERT_TRUE(trip.has_value());
+  EXPECT_EQ(trip->reason, "energy rise");
+  EXPECT_CONTAINS(trip->message, "rose by 1.2e+03 J/m (2.4e+03 % of its scale, limit 100 %)");
+}
+
+// The peaks are what a passed check saw, the largest so far; a check that falls back to rest keeps them.
+TEST(Watchdog, PeaksAreTheLargestEnergiesOfThePassedChecks) {
+  const Scene scene = two_disks();
+  ParticleState s = initial_state(scene);
+  s.x[1] = 0.29;  // elastic 50 J/m
+  s.vx[0] = 1.0;  // kinetic m0 / 2
+  const double kinetic = 0.5 * s.mass[0];
+  Watchdog w(scene.watchdog, kCritical);
+  ASSERT_FALSE(w.check(*at_2_5(scene, s)).has_value());
+  EXPECT_EQ(w.memory().kinetic_peak, kinetic);
+  EXPECT_NEAR(w.memory().elastic_peak, 50.0, 1e-9);
+  ParticleState rest = initial_state(scene);
+  rest.x[1] = 0.3;  // apart, at rest: all of it dissipated
+  ASSERT_FALSE(w.check(*at_2_5(scene, rest)).has_value());
+  EXPECT_EQ(w.memory().kinetic_peak, kinetic);
+  EXPECT_NEAR(w.memory().elastic_peak, 50.0, 1e-9);
+}
+
+// elastic_peak and kinetic_peak go through memory()/restore() (the run loop saves them in its checkpoint
+// block): a resumed watchdog judges with the scale the uninterrupted one had.
+TEST(Watchdog, PeaksSurviveSaveAndRestore) {
+  const Scene scene = two_disks();
+  // Passed: a state holding 50 J/m of elastic energy, then one at rest with the disks apart (energy min).
+  ParticleState pressed = initial_state(scene);
+  pressed.x[1] = 0.29;
+  ParticleState rest = initial_state(scene);
+  rest.x[1] = 0.3;
+  Watchdog before(scene.watchdog, kCritical);
+  ASSERT_FALSE(before.check(*at_2_5(scene, pressed)).has_value());
+  ASSERT_FALSE(before.check(*at_2_5(scene, rest)).has_value());
+  const WatchdogMemory m = before.memory();
+  ASSERT_NEAR(m.elastic_peak, 50.0, 1e-9);
+  // Kicked: a rise of 2 J/m, 4 % of the elastic peak (passes) but 52 % of the floor (3.85 J/m, would trip).
+  ParticleState kicked = rest;
+  kicked.vx[0] = std::sqrt(2.0 * 2.0 / rest.mass[0]);
+  Watchdog resumed(scene.watchdog, kCritical);
+  resumed.restore(m);
+  EXPECT_EQ(resumed.memory().elastic_peak, m.elastic_peak);
+  EXPECT_EQ(resumed.memory().kinetic_peak, m.kinetic_peak);
+  EXPECT_FALSE(resumed.check(*at_2_5(scene, kicked)).has_value());
+  EXPECT_FALSE(before.check(*at_2_5(scene, kicked)).has_value());
+  // Without the elastic peak the same kick trips: the peak is what made the difference.
+  WatchdogMemory lost = m;
+  lost.elastic_peak = 0.0;
+  Watchdog forgetful(scene.watchdog, kCritical);
+  forgetful.restore(lost);
+  EXPECT_TRUE(forgetful.check(*at_2_5(scene, kicked)).has_value());
+  // Likewise the kinetic peak: a memory with only a kinetic peak of 50 J/m passes the kick.
+  WatchdogMemory kinetic = lost;
+  kinetic.kinetic_peak = 50.0;
+  Watchdog k(scene.watchdog, kCritical);
+  k.restore(kinetic);
+  EXPECT_FALSE(k.check(*at_2_5(scene, kicked)).has_value());
 }
 
 }  // namespace
