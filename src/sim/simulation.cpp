@@ -201,8 +201,11 @@ void Simulation::pair_forces() {
     }
     const double overlap = touch - d;
     if (overlap > watched * std::min(r[i], r[j])) [[unlikely]] note_overlap(c.i, c.j, false, overlap);
-    const double li = r[i] - 0.5 * overlap, lj = r[j] - 0.5 * overlap;
     const double rvx = vx[j] - vx[i], rvy = vy[j] - vy[i];
+    // The line of centres turned by more than a right angle in the last step: the disks passed through each
+    // other (faster than any step could land in the overlap watch's window).
+    if (dx * (dx - dt * rvx) + dy * (dy - dt * rvy) < 0.0) [[unlikely]] note_pass_through(c.i, c.j);
+    const double li = r[i] - 0.5 * overlap, lj = r[j] - 0.5 * overlap;
     const double vn = rvx * nx + rvy * ny;
     const double vs = -rvx * ny + rvy * nx - w[i] * li - w[j] * lj;
     InverseMass inv;
@@ -357,6 +360,22 @@ void Simulation::note_overlap(std::int32_t i, std::int32_t partner, bool wall, d
   e.y = state_.y[who];
   e.speed = std::hypot(state_.vx[who], state_.vy[who]);
   e.ratio = overlap / state_.radius[who];
+  event_ = e;
+}
+
+void Simulation::note_pass_through(std::int32_t i, std::int32_t j) {
+  if (event_) return;
+  const auto ui = static_cast<std::size_t>(i), uj = static_cast<std::size_t>(j);
+  const bool j_smaller = state_.radius[uj] < state_.radius[ui];
+  const std::size_t who = j_smaller ? uj : ui;
+  StepEvent e;
+  e.kind = StepEvent::Kind::pair_crossing;
+  e.particle = static_cast<std::int32_t>(who);
+  e.partner = j_smaller ? i : j;
+  e.time = time();
+  e.x = state_.x[who];
+  e.y = state_.y[who];
+  e.speed = std::hypot(state_.vx[uj] - state_.vx[ui], state_.vy[uj] - state_.vy[ui]);  // relative
   event_ = e;
 }
 

@@ -41,17 +41,17 @@ struct EnergyMeasure {
 };
 
 // What a step saw that cannot wait for the watchdog's next look: a disk's centre crossing a wall element
-// (tunnelling), or an overlap deeper than the watched limit (watch_overlaps), which a fast disk can reach and
+// (tunnelling), two disks passing through each other, or an overlap deeper than the watched limit (watch_overlaps), which a fast disk can reach and
 // leave between two looks. The first one is kept; the run loop checks after every step whether there is one.
 struct StepEvent {
-  enum class Kind { wall_crossing, deep_overlap };
+  enum class Kind { wall_crossing, deep_overlap, pair_crossing };
   Kind kind = Kind::wall_crossing;
   std::int32_t particle = -1;
   std::int32_t partner = -1;  // the wall element, or the other disk
   bool partner_is_wall = false;
   double time = 0.0;          // s
   double x = 0.0, y = 0.0;    // m, the particle's centre
-  double speed = 0.0;         // m/s, the particle's
+  double speed = 0.0;         // m/s, the particle's (pair_crossing: the pair's relative speed)
   double ratio = 0.0;         // deep_overlap: overlap / the smaller radius (a wall: / the disk's radius)
 };
 
@@ -110,6 +110,7 @@ class Simulation {
   void init_wall(WallSlot& w) const;
   void note_overlap(std::int32_t i, std::int32_t partner, bool wall, double ratio);
   void note_crossing(std::int32_t i, std::int32_t segment);
+  void note_pass_through(std::int32_t i, std::int32_t j);
 
   ModelTerms terms_;
   std::vector<WallSegment> segments_;

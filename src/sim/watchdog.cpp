@@ -37,6 +37,15 @@ WatchdogTrip crossing_trip(const Simulation& sim, const StepEvent& e, const std:
   return trip;
 }
 
+WatchdogTrip pass_through_trip(const Simulation& sim, const StepEvent& e, const std::string& advice) {
+  WatchdogTrip trip{"pair crossed", e.particle, e.x, e.y, e.time, ""};
+  trip.message = "watchdog: " + where(e.particle, e.x, e.y, e.time) + " and " + partner(sim, e) +
+                 " passed through each other at a relative speed of " + format_double(e.speed, "%.4g") +
+                 " m/s (their line of centres turned over in one step): the contact spring could not stop them; " +
+                 "raise /contact/particle_particle/kn, or " + advice;
+  return trip;
+}
+
 WatchdogTrip overlap_trip(const Simulation& sim, const StepEvent& e, double limit, const std::string& advice) {
   WatchdogTrip trip{"overlap", e.particle, e.x, e.y, e.time, ""};
   trip.message = "watchdog: overlap of " + format_double(e.ratio, "%.3g") + " of the radius (limit " +
@@ -58,8 +67,12 @@ std::optional<WatchdogTrip> Watchdog::check(const Simulation& sim) {
   const std::string advice = "reduce /time/dt (now " + format_double(sim.terms().dt, "%.3g") + " s, critical " +
                              format_double(critical_dt_, "%.3g") + " s) or check the contact stiffness and masses";
   if (const auto& e = sim.event()) {  // seen by the step itself, before this look
-    return e->kind == StepEvent::Kind::wall_crossing ? crossing_trip(sim, *e, advice)
-                                                     : overlap_trip(sim, *e, settings_.max_overlap_ratio, advice);
+    switch (e->kind) {
+      case StepEvent::Kind::wall_crossing: return crossing_trip(sim, *e, advice);
+      case StepEvent::Kind::pair_crossing: return pass_through_trip(sim, *e, advice);
+      case StepEvent::Kind::deep_overlap: break;
+    }
+    return overlap_trip(sim, *e, settings_.max_overlap_ratio, advice);
   }
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (!s.alive[i]) continue;
