@@ -5,10 +5,12 @@
 #include <iostream>
 
 #include "app/bench.h"
+#include "app/chain_overrides.h"
 #include "app/check_scene.h"
 #include "app/compare_runs.h"
 #include "app/render_run.h"
 #include "app/run_scene.h"
+#include "app/sweep_command.h"
 #include "scene/scene_error.h"
 #include "version.h"
 
@@ -18,7 +20,7 @@ namespace {
 
 std::vector<Override> parse_overrides(const std::vector<std::string>& sets) {
   std::vector<Override> out;
-  for (const std::string& s : sets) out.push_back(parse_override(s));
+  for (const std::string& s : sets) out.push_back(parse_chain_override(s));
   return out;
 }
 
@@ -36,12 +38,20 @@ struct Commands {
   double compare_every = 2.0;
   CLI::App* render = nullptr;
   RenderOptions render_options;
+  CLI::App* sweep = nullptr;
+  SweepOptions sweep_options;
+  CLI::Option* sweep_jobs = nullptr;
+  int jobs = 0;
 };
+
+constexpr const char* kSetHelp =
+    "override a scene value: /json/pointer=value, or SCENE:/json/pointer=value for the scene of the chain named "
+    "SCENE (repeatable)";
 
 void add_run_options(CLI::App& app, Commands& c) {
   app.add_option("scene", c.run.scene_file, "scene file (JSON) to run")->check(CLI::ExistingFile);
   app.add_option("-o,--output", c.run.output_dir, "output folder (default out/<scene name>/)");
-  app.add_option("--set", c.sets, "override a scene value: /json/pointer=value (repeatable)");
+  app.add_option("--set", c.sets, kSetHelp);
   app.add_option("--until", c.run.until, "stop at this simulated time (s) instead of /time/end");
   app.add_option("--resume", c.run.resume,
                  "continue this scene: from a checkpoint FILE, from the newest valid checkpoint of a run folder DIR, "
@@ -54,7 +64,7 @@ void add_run_options(CLI::App& app, Commands& c) {
 void add_check_command(CLI::App& app, Commands& c) {
   c.check = app.add_subcommand("check", "validate a scene and print what will be simulated");
   c.check->add_option("scene", c.check_file, "scene file (JSON)")->required()->check(CLI::ExistingFile);
-  c.check->add_option("--set", c.check_sets, "override a scene value: /json/pointer=value (repeatable)");
+  c.check->add_option("--set", c.check_sets, kSetHelp);
 }
 
 void add_bench_command(CLI::App& app, Commands& c) {
@@ -91,11 +101,30 @@ void add_render_command(CLI::App& app, Commands& c) {
   c.render->add_flag("--forces", o.force_vectors, "draw wall-element force vectors");
 }
 
+void add_sweep_command(CLI::App& app, Commands& c) {
+  c.sweep = app.add_subcommand("sweep", "run a scene over a grid of --set values (and seeds) and tabulate the results");
+  SweepOptions& o = c.sweep_options;
+  c.sweep->add_option("scene", o.scene_file, "scene file (JSON)")->required()->check(CLI::ExistingFile);
+  c.sweep->add_option("--set", o.sets,
+                      "[SCENE:]/json/pointer=v1,v2,...: the values to try (repeatable; every combination runs; commas "
+                      "inside [...], {...} and \"...\" belong to a value)");
+  c.sweep->add_option("--seeds", o.seeds, "runs per grid point, the chain root's generator seed at base, base + 1, ...");
+  c.sweep_jobs = c.sweep->add_option("--jobs", c.jobs, "runs at once (default: one per core)");
+  c.sweep->add_option("-o,--output", o.output_dir, "sweep folder (default out/<scene name>-sweep/)");
+  c.sweep->add_option("--cache", o.cache_dir, "folder for cached prerequisite states (default out/.cache/)");
+  c.sweep->add_flag("-q,--quiet", o.quiet, "no progress line and no closing line");
+  c.sweep->add_flag("--no-render", o.no_plots, "no plots (sweep.csv only)");
+}
+
 int dispatch(const CLI::App& app, Commands& c) {
   if (*c.check) return check_command(c.check_file, parse_overrides(c.check_sets));
   if (*c.bench) return bench_command(c.bench_options);
   if (*c.compare) return compare_command(c.run_a, c.run_b, c.compare_every);
   if (*c.render) return render_command(c.render_options);
+  if (*c.sweep) {
+    if (c.sweep_jobs->count() > 0) c.sweep_options.jobs = c.jobs;
+    return sweep_command(c.sweep_options);
+  }
   if (c.run.scene_file.empty()) {
     std::cerr << app.help();
     return kExitBadInput;
@@ -116,6 +145,7 @@ int main(int argc, char** argv) {
   add_bench_command(app, commands);
   add_compare_command(app, commands);
   add_render_command(app, commands);
+  add_sweep_command(app, commands);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "app/chain_overrides.h"
 #include "common/format.h"
 #include "io/content_hash.h"
 #include "scene/scene_error.h"
@@ -46,10 +47,14 @@ Domain scene_domain(const Scene& scene, const ParticleState& root) {
   return Domain{{lx - margin, ly - margin}, {hx + margin, hy + margin}};
 }
 
-ScenePlan plan_scene(const std::string& file, const std::vector<Override>& overrides) {
-  ScenePlan plan;
+std::vector<Scene> load_chain(const std::string& file, const std::vector<Override>& overrides) {
   std::vector<Scene> reversed;
-  reversed.push_back(load_scene(file, overrides));
+  std::vector<std::string> names;
+  const auto load = [&](const std::string& path, bool asked_for) {
+    names.push_back(scene_file_name(path));
+    return load_scene(path, overrides_for(overrides, names.back(), asked_for));
+  };
+  reversed.push_back(load(file, true));
   while (reversed.back().start) {
     const StartFrom& start = *reversed.back().start;
     for (const Scene& seen : reversed) {
@@ -58,7 +63,7 @@ ScenePlan plan_scene(const std::string& file, const std::vector<Override>& overr
                          "\"" + start.from + "\", which is already in the chain");
       }
     }
-    Scene prereq = load_scene(start.path);
+    Scene prereq = load(start.path, false);
     if (!start.at_end && start.at > prereq.time.end) {
       throw SceneError(reversed.back().file, "/start/at",
                        "a time within " + start.from + "'s run (<= its /time/end = " + format_double(prereq.time.end, "%.4g") + " s)",
@@ -66,14 +71,25 @@ ScenePlan plan_scene(const std::string& file, const std::vector<Override>& overr
     }
     reversed.push_back(std::move(prereq));
   }
-  plan.chain.assign(reversed.rbegin(), reversed.rend());
+  check_override_targets(overrides, names);
+  return {reversed.rbegin(), reversed.rend()};
+}
+
+std::vector<std::string> chain_hashes(const std::vector<Scene>& chain) {
+  std::vector<std::string> hashes;
   std::string previous;
-  for (std::size_t k = 0; k < plan.chain.size(); ++k) {
-    const Scene& s = plan.chain[k];
-    std::string key = std::string(kVersion) + "\n" + s.identity_json + "\n" + previous;
+  for (const Scene& s : chain) {
+    const std::string key = std::string(kVersion) + "\n" + s.identity_json + "\n" + previous;
     previous = hex16(fnv1a64(key));
-    plan.hashes.push_back(previous);
+    hashes.push_back(previous);
   }
+  return hashes;
+}
+
+ScenePlan plan_scene(const std::string& file, const std::vector<Override>& overrides) {
+  ScenePlan plan;
+  plan.chain = load_chain(file, overrides);
+  plan.hashes = chain_hashes(plan.chain);
   plan.root_state = initial_state(plan.chain.front());
   // Radii never change along the chain; masses follow each scene's own density.
   double r_min = std::numeric_limits<double>::infinity();

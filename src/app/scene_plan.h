@@ -16,7 +16,7 @@ namespace debrisbox {
 
 struct ScenePlan {
   std::vector<Scene> chain;          // chain.front(): the root (no start); chain.back(): the scene asked for
-  std::vector<std::string> hashes;   // per scene: hex16 of version + its content + its prerequisite's hash
+  std::vector<std::string> hashes;   // per scene: chain_hashes(chain)
   ParticleState root_state;          // the root's initial particles
   std::vector<StepLimit> limits;     // per scene
 
@@ -24,8 +24,17 @@ struct ScenePlan {
   const std::string& hash() const { return hashes.back(); }
 };
 
-// Loads `file` with `overrides` (its prerequisites are loaded as their files say, without overrides),
-// builds the root's particles and checks every scene's time step. Throws SceneError.
+// The chain of `file`, root first: each scene loaded with the overrides that name it (app/chain_overrides.h;
+// the plain ones go to `file`). SceneError for any scene's error, a cycle, a start time beyond the
+// prerequisite's end, or an override naming no scene (or two) of the chain.
+std::vector<Scene> load_chain(const std::string& file, const std::vector<Override>& overrides);
+
+// Per scene of a chain (root first): hex16 of the program version, its identity content and its prerequisite's
+// hash. The cache key: changing any scene of the chain, by its file or by an override, changes it.
+std::vector<std::string> chain_hashes(const std::vector<Scene>& chain);
+
+// load_chain and chain_hashes, then builds the root's particles and checks every scene's time step. Throws
+// SceneError.
 ScenePlan plan_scene(const std::string& file, const std::vector<Override>& overrides);
 
 // The scene's domain (particles whose centre leaves it are removed): /domain when given, else the box of the
