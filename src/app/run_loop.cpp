@@ -99,22 +99,22 @@ void RunLoop::write_checkpoint(const fs::path& path) {
 // First what the step saw (a wall crossed, an overlap past the limit: the watchdog reports it), then a
 // departure that no energy explains, then the watchdog's look at the state.
 bool RunLoop::check(RunResult& result) {
-  if (!sim_.event()) result.trip = departures_.record(sim_);
-  if (result.trip) {
-    result.end = RunResult::End::watchdog;
-    return false;
-  }
   if (!sim_.event()) {
-    const std::int64_t gone = sim_.remove_outside(domain_.min, domain_.max);
-    if (gone > 0) {
-      alive_ -= gone;
-      watchdog_.rebase();  // their energy left with them
-    }
+    result.trip = departures_.record(sim_);
+    if (!result.trip) remove_departed();
   }
-  result.trip = watchdog_.check(sim_);
+  if (!result.trip) result.trip = watchdog_.check(sim_);
   if (!result.trip) return true;
   result.end = RunResult::End::watchdog;
   return false;
+}
+
+void RunLoop::remove_departed() {
+  const std::int64_t gone = sim_.remove_outside(domain_.min, domain_.max);
+  if (gone > 0) {
+    alive_ -= gone;
+    watchdog_.rebase();  // their energy left with them
+  }
 }
 
 void RunLoop::record_row() {

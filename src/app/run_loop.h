@@ -65,6 +65,7 @@ class RunLoop {
   bool is_row(std::int64_t k) const { return k % out_every_ == 0 || k == end_steps_; }
   // Removal and the watchdog (at its cadence and every row); false when the watchdog tripped.
   bool check(RunResult& result);
+  void remove_departed();  // the particles outside the domain, and the watchdog rebased when any left
   void record_row();
   bool stop_condition_met() const;
   void save_loop(BinaryWriter& out) const;

@@ -19,7 +19,7 @@ constexpr double kMaxSegments = std::numeric_limits<std::int32_t>::max();
 // Elements of an edge of length `len`, counted in double: a huge or non-finite count (1e300 m in elements of
 // 1e-300 m) is refused instead of overflowing an int.
 std::int64_t edge_pieces(double len, const Wall& wall, std::size_t so_far) {
-  const double pieces = std::max(1.0, std::ceil(len / wall.element_length - 1e-9));
+  const double pieces = edge_elements(len, wall.element_length);
   if (!(pieces + static_cast<double>(so_far) <= kMaxSegments)) {
     throw std::length_error("wall \"" + wall.name + "\": an edge of " + format_number(len) + " m in elements of " +
                             format_number(wall.element_length) + " m makes " + format_number(pieces) +

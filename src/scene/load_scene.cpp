@@ -391,7 +391,7 @@ WallSplit wall_split(const Wall& w) {
     const Vec2d a = w.points[e], b = w.points[(e + 1) % n];
     const double len = std::hypot(b.x - a.x, b.y - a.y);
     split.length += len;
-    split.elements += std::max(1.0, std::ceil(len / w.element_length - 1e-9));
+    split.elements += edge_elements(len, w.element_length);
   }
   return split;
 }

@@ -2,6 +2,8 @@
 // load_scene() (load_scene.h) builds it from a file; every field here has been range-checked.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -60,6 +62,12 @@ struct Wall {
   enum class Solid { none, left, right };
   Solid solid_side = Solid::none;
 };
+
+// Elements an edge of `length` m splits into: max(1, ceil(length / element_length - 1e-9)), in double so that
+// no count overflows. The one formula for the loader's limit and for build_wall_segments.
+inline double edge_elements(double length, double element_length) {
+  return std::max(1.0, std::ceil(length / element_length - 1e-9));
+}
 
 // One interaction class (particle-particle or particle-wall).
 // Damping is given either as dashpot coefficients or as a restitution coefficient; never both.

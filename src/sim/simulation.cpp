@@ -200,11 +200,11 @@ void Simulation::pair_forces() {
       ny = dy / d;
     }
     const double overlap = touch - d;
-    if (overlap > watched * std::min(r[i], r[j])) [[unlikely]] note_overlap(c.i, c.j, false, overlap);
+    if (overlap > watched * std::min(r[i], r[j])) [[unlikely]] note_event(StepEvent::Kind::deep_overlap, c.i, c.j, false, overlap);
     const double rvx = vx[j] - vx[i], rvy = vy[j] - vy[i];
     // The line of centres turned by more than a right angle in the last step: the disks passed through each
     // other (faster than any step could land in the overlap watch's window).
-    if (dx * (dx - dt * rvx) + dy * (dy - dt * rvy) < 0.0) [[unlikely]] note_pass_through(c.i, c.j);
+    if (dx * (dx - dt * rvx) + dy * (dy - dt * rvy) < 0.0) [[unlikely]] note_event(StepEvent::Kind::pair_crossing, c.i, c.j, false, 0.0);
     const double li = r[i] - 0.5 * overlap, lj = r[j] - 0.5 * overlap;
     const double vn = rvx * nx + rvy * ny;
     const double vs = -rvx * ny + rvy * nx - w[i] * li - w[j] * lj;
@@ -246,7 +246,7 @@ void Simulation::wall_forces() {
     // A thin wall: the last step moved the centre by dt v (leapfrog: v is the velocity it moved with), which
     // must not have crossed the element.
     if (s.open == 0 && centre_crossed(s, px, py, dt * state_.vx[i], dt * state_.vy[i])) [[unlikely]] {
-      note_crossing(c.i, c.seg);
+      note_event(StepEvent::Kind::wall_crossing, c.i, c.seg, true, 0.0);
     }
     // n from the particle to the wall's closest point; the wall plays partner j, at rest.
     WallGap g;
@@ -277,7 +277,7 @@ void Simulation::wall_forces() {
       }
     }
     const double overlap = ri - d;
-    if (overlap > watched * ri) [[unlikely]] note_overlap(c.i, c.seg, true, overlap);
+    if (overlap > watched * ri) [[unlikely]] note_event(StepEvent::Kind::deep_overlap, c.i, c.seg, true, overlap);
     if (c.contact.shear == 0.0 && overlap > 0.0) [[unlikely]] carry_across_joint(slot, end, segments_, state_, reach);
     const double li = ri - 0.5 * overlap;
     const double vn = -(state_.vx[i] * nx + state_.vy[i] * ny);
@@ -343,54 +343,25 @@ void Simulation::integrate() {
   }
 }
 
-// Cold paths of the force loops: keep the first event only.
-void Simulation::note_overlap(std::int32_t i, std::int32_t partner, bool wall, double overlap) {
+// Cold paths of the force loops: keep the first event only. A pair names its smaller disk (the one whose
+// radius the ratio is taken of), the other as partner.
+void Simulation::note_event(StepEvent::Kind kind, std::int32_t i, std::int32_t partner, bool wall, double overlap) {
   if (event_) return;
   const auto ui = static_cast<std::size_t>(i), uj = static_cast<std::size_t>(partner);
-  // The smaller disk is the one named (its radius is the ratio's denominator).
   const bool j_smaller = !wall && state_.radius[uj] < state_.radius[ui];
   const std::size_t who = j_smaller ? uj : ui;
   StepEvent e;
-  e.kind = StepEvent::Kind::deep_overlap;
+  e.kind = kind;
   e.particle = static_cast<std::int32_t>(who);
   e.partner = j_smaller ? i : partner;
   e.partner_is_wall = wall;
   e.time = time();
   e.x = state_.x[who];
   e.y = state_.y[who];
-  e.speed = std::hypot(state_.vx[who], state_.vy[who]);
+  const bool relative = kind == StepEvent::Kind::pair_crossing;
+  e.speed = relative ? std::hypot(state_.vx[uj] - state_.vx[ui], state_.vy[uj] - state_.vy[ui])
+                     : std::hypot(state_.vx[who], state_.vy[who]);
   e.ratio = overlap / state_.radius[who];
-  event_ = e;
-}
-
-void Simulation::note_pass_through(std::int32_t i, std::int32_t j) {
-  if (event_) return;
-  const auto ui = static_cast<std::size_t>(i), uj = static_cast<std::size_t>(j);
-  const bool j_smaller = state_.radius[uj] < state_.radius[ui];
-  const std::size_t who = j_smaller ? uj : ui;
-  StepEvent e;
-  e.kind = StepEvent::Kind::pair_crossing;
-  e.particle = static_cast<std::int32_t>(who);
-  e.partner = j_smaller ? i : j;
-  e.time = time();
-  e.x = state_.x[who];
-  e.y = state_.y[who];
-  e.speed = std::hypot(state_.vx[uj] - state_.vx[ui], state_.vy[uj] - state_.vy[ui]);  // relative
-  event_ = e;
-}
-
-void Simulation::note_crossing(std::int32_t i, std::int32_t segment) {
-  if (event_) return;
-  const auto ui = static_cast<std::size_t>(i);
-  StepEvent e;
-  e.kind = StepEvent::Kind::wall_crossing;
-  e.particle = i;
-  e.partner = segment;
-  e.partner_is_wall = true;
-  e.time = time();
-  e.x = state_.x[ui];
-  e.y = state_.y[ui];
-  e.speed = std::hypot(state_.vx[ui], state_.vy[ui]);
   event_ = e;
 }
 

@@ -108,9 +108,7 @@ class Simulation {
   void integrate();
   void init_pair(PairSlot& p) const;
   void init_wall(WallSlot& w) const;
-  void note_overlap(std::int32_t i, std::int32_t partner, bool wall, double ratio);
-  void note_crossing(std::int32_t i, std::int32_t segment);
-  void note_pass_through(std::int32_t i, std::int32_t j);
+  void note_event(StepEvent::Kind kind, std::int32_t i, std::int32_t partner, bool wall, double overlap);
 
   ModelTerms terms_;
   std::vector<WallSegment> segments_;
