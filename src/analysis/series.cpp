@@ -22,8 +22,7 @@ SeriesRow measure_series_row(const Simulation& sim, Vec2d dir) {
     if (s.fixed[i]) continue;
     ++mobile;
     const double v2 = s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i];
-    const double inertia = 0.5 * s.mass[i] * s.radius[i] * s.radius[i];
-    row.kinetic_energy += 0.5 * s.mass[i] * v2 + 0.5 * inertia * s.omega[i] * s.omega[i];
+    row.kinetic_energy += s.kinetic_energy(i);
     const double speed = std::sqrt(v2);
     speed_sum += speed;
     row.max_speed = std::max(row.max_speed, speed);
@@ -34,6 +33,8 @@ SeriesRow measure_series_row(const Simulation& sim, Vec2d dir) {
   const ContactMeasure c = sim.measure_contacts();
   row.contacts = c.touching;
   row.max_overlap_ratio = c.max_overlap_ratio;
+  row.elastic_energy = c.elastic_energy;
+  row.ledger = sim.ledger();
   return row;
 }
 
@@ -42,14 +43,19 @@ Series::Series(std::filesystem::path file, std::string provenance, Vec2d front_d
 
 std::string Series::header() {
   return "time_s,kinetic_energy_J_per_m,mean_speed_m_per_s,max_speed_m_per_s,front_m,contacts,"
-         "max_overlap_ratio,alive";
+         "max_overlap_ratio,alive,elastic_energy_J_per_m,gravity_work_J_per_m,normal_damping_J_per_m,"
+         "tangential_damping_J_per_m,friction_J_per_m,drag_J_per_m,global_damping_J_per_m,removed_J_per_m,"
+         "energy_residual_J_per_m";
 }
 
 void Series::add(const SeriesRow& r) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "%.6f,%.9g,%.9g,%.9g,%.9g,%lld,%.6g,%lld", r.time, r.kinetic_energy,
-                r.mean_speed, r.max_speed, r.front, static_cast<long long>(r.contacts), r.max_overlap_ratio,
-                static_cast<long long>(r.alive));
+  char buf[512];
+  const EnergyLedger& l = r.ledger;
+  std::snprintf(buf, sizeof buf, "%.6f,%.9g,%.9g,%.9g,%.9g,%lld,%.6g,%lld,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g",
+                r.time, r.kinetic_energy, r.mean_speed, r.max_speed, r.front, static_cast<long long>(r.contacts),
+                r.max_overlap_ratio, static_cast<long long>(r.alive), r.elastic_energy, l.gravity_work,
+                l.normal_damping, l.tangential_damping, l.friction, l.drag, l.global_damping, l.removed,
+                r.energy_residual());
   lines_.emplace_back(buf);
   last_ = r;
 }
@@ -64,7 +70,8 @@ void Series::write_files(const Simulation&, Stage) {
   if (!file_.empty()) write_file_atomically(file_, csv());
 }
 
-void Series::summarise(const Simulation&, nlohmann::json& summary, nlohmann::json&) const {
+void Series::summarise(const Simulation& sim, nlohmann::json& summary, nlohmann::json&) const {
+  summary["energy"] = energy_json(sim.ledger(), sim.measure_energy().kinetic, sim.measure_contacts().elastic_energy);
   if (lines_.empty()) return;
   const SeriesRow& r = last_;
   summary["final"] = {{"kinetic_energy", r.kinetic_energy}, {"mean_speed", r.mean_speed},
@@ -81,6 +88,8 @@ void Series::save(BinaryWriter& out) const {
   }
   out.u64(static_cast<std::uint64_t>(last_.contacts));
   out.u64(static_cast<std::uint64_t>(last_.alive));
+  out.f64(last_.elastic_energy);
+  last_.ledger.save(out);
 }
 
 void Series::restore(BinaryReader& in) {
@@ -94,6 +103,8 @@ void Series::restore(BinaryReader& in) {
   }
   last_.contacts = static_cast<std::int64_t>(in.u64());
   last_.alive = static_cast<std::int64_t>(in.u64());
+  last_.elastic_energy = in.f64();
+  last_.ledger.restore(in);
 }
 
 }  // namespace debrisbox

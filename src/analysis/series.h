@@ -20,6 +20,9 @@ struct SeriesRow {
   std::int64_t contacts = 0;      // touching contacts (pairs and walls)
   double max_overlap_ratio = 0.0; // overlap / smaller radius
   std::int64_t alive = 0;         // particles still in the domain
+  double elastic_energy = 0.0;    // J/m, the contact springs
+  EnergyLedger ledger;            // the run's ledger so far (sim/energy_ledger.h)
+  double energy_residual() const { return ledger.residual(kinetic_energy, elastic_energy); }
 };
 
 SeriesRow measure_series_row(const Simulation& sim, Vec2d front_direction);

@@ -12,6 +12,7 @@ namespace fs = std::filesystem;
 
 namespace {
 constexpr const char* kLoopState = "run";
+constexpr const char* kLedgerState = "energy";  // the simulation's energy ledger
 }  // namespace
 
 RunLoop::RunLoop(Simulation& sim, const Scene& scene, std::string scene_hash, Domain domain, double critical_dt,
@@ -51,6 +52,11 @@ void RunLoop::restore(const Checkpoint& c, const std::string& source) {
     }
   };
   restore_one(kLoopState, [&](BinaryReader& in) { restore_loop(in); });
+  restore_one(kLedgerState, [&](BinaryReader& in) {
+    EnergyLedger ledger;
+    ledger.restore(in);
+    sim_.restore_ledger(ledger);
+  });
   for (const auto& o : observers_) {
     if (o->has_state()) restore_one(o->name(), [&](BinaryReader& in) { o->restore(in); });
   }
@@ -82,6 +88,9 @@ Checkpoint RunLoop::capture() const {
   BinaryWriter loop;
   save_loop(loop);
   c.observers.push_back({kLoopState, loop.bytes()});
+  BinaryWriter ledger;
+  sim_.ledger().save(ledger);
+  c.observers.push_back({kLedgerState, ledger.bytes()});
   for (const auto& o : observers_) {
     if (!o->has_state()) continue;
     BinaryWriter w;
@@ -135,6 +144,7 @@ RunResult RunLoop::run(bool fresh) {
   const auto start = std::chrono::steady_clock::now();
   const std::int64_t first_step = sim_.steps();
   if (fresh) {
+    sim_.begin_ledger();
     if (!check(result)) return result;
     record_row();
     for (const auto& o : observers_) o->on_start(sim_);

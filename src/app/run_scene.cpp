@@ -260,6 +260,12 @@ void print_result(const RunRequest& req, const Simulation& sim, const RunResult&
               sim.state().size(), static_cast<long long>(sim.removed()), wall,
               wall > 0 ? result.particle_steps / wall / 1e6 : 0.0, wall > 0 ? simulated / wall : 0.0,
               req.out_dir.string().c_str());
+  if (summary.contains("energy")) {
+    const nlohmann::json& e = summary["energy"];
+    std::printf("energy residual %.2g %% of the work done (%.3g of %.3g J/m; dissipated %.3g J/m)\n",
+                100.0 * e["residual_fraction"].get<double>(), e["residual_J_per_m"].get<double>(),
+                e["work_done_J_per_m"].get<double>(), e["dissipated_J_per_m"].get<double>());
+  }
   if (summary.contains("analysis") && summary["analysis"].contains("deposit")) {
     const nlohmann::json& d = summary["analysis"]["deposit"];
     std::printf("deposit at t = %s s: length %.1f m, max thickness %.1f m (paper at 18 s: %.1f m, %.1f m)%s\n",

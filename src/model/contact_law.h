@@ -48,30 +48,50 @@ inline double dashpot_for_damping_ratio(double zeta, double m_eff, double k) {
   return 2.0 * zeta * std::sqrt(m_eff * k);
 }
 
+// What a caller that does not count energy passes as the `sink` of spring_dashpot_coulomb.
+struct NoEnergySink {
+  void clipped(double /*spring_force*/, double /*vn*/, double /*shear_before*/) {}
+  void pushed(double /*eta_n*/, double /*vn*/) {}
+  void stuck(double /*eta_s*/, double /*vs*/) {}
+  void slipped(double /*shear_before*/, double /*shear_after*/, double /*fs*/, double /*vs*/) {}
+};
+
 // One step of the spring-dashpot-Coulomb law for a touching contact (overlap > 0), with the contact's
 // dashpots. `c.shear` is its tangential spring elongation s (m), advanced here: s += vs dt.
 // Normal: fn = max(kn overlap - eta_n vn, 0) (no tension).
 // Tangential (Cundall-Strack): trial fs = -(ks s + eta_s vs); when |fs| > mu fn the contact slips:
 // fs = mu fn in the direction of the trial force, s is rescaled so that the spring alone carries it
 // (s = -fs/ks), and the dashpot adds nothing while slipping.
+// `sink` hears which branch the law took, with what the energy ledger needs to count it (the branches are
+// the law's own, so that counting costs no test of its own): clipped (no force: the spring force kn overlap
+// at vn does no work, and the tangential history, shear_before, ends), pushed (the normal dashpot eta_n at
+// vn), stuck (the tangential dashpot eta_s at vs), slipped (the spring from shear_before to shear_after,
+// the force fs at vs).
+template <class Sink = NoEnergySink>
 inline ContactForce spring_dashpot_coulomb(const ContactLaw& law, ContactState& c, double overlap, double vn,
-                                           double vs, double dt) {
+                                           double vs, double dt, Sink&& sink = Sink{}) {
   ContactForce f;
-  f.fn = law.kn * overlap - c.eta_n * vn;
+  const double spring = law.kn * overlap;
+  f.fn = spring - c.eta_n * vn;
   if (f.fn <= 0.0) {
     // Separating faster than the spring pushes: no tension, hence no friction either.
     f.fn = 0.0;
+    sink.clipped(spring, vn, c.shear);
     c.shear = 0.0;
     return f;
   }
+  sink.pushed(c.eta_n, vn);
+  const double before = c.shear;
   c.shear += vs * dt;
   const double trial = -(law.ks * c.shear + c.eta_s * vs);
   const double limit = law.mu * f.fn;
   if (std::abs(trial) > limit) {
     f.fs = std::copysign(limit, trial);
     c.shear = law.ks > 0.0 ? -f.fs / law.ks : 0.0;
+    sink.slipped(before, c.shear, f.fs, vs);
   } else {
     f.fs = trial;
+    sink.stuck(c.eta_s, vs);
   }
   return f;
 }

@@ -40,6 +40,12 @@ struct ParticleState {
   }
 
   bool mobile(std::size_t i) const { return alive[i] && !fixed[i]; }
+
+  // Translational + rotational kinetic energy of disk i, J/m (I = m r^2 / 2).
+  double kinetic_energy(std::size_t i) const {
+    const double inertia = 0.5 * mass[i] * radius[i] * radius[i];
+    return 0.5 * mass[i] * (vx[i] * vx[i] + vy[i] * vy[i]) + 0.5 * inertia * omega[i] * omega[i];
+  }
 };
 
 }  // namespace debrisbox

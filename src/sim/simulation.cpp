@@ -67,30 +67,80 @@ void Simulation::init_wall(WallSlot& w) const {
 
 namespace {
 
-// One law for particle-particle and particle-wall slots (only the geometry differs): the spring, dashpot
-// and Coulomb law while touching, history ended otherwise, plus the water drag, which also acts across the
-// film. Returns the normal and tangential force on the partner j.
 // The pair's inverse effective masses along n and t, which bound the drag (water_drag_limited).
 struct InverseMass {
   double n = 0.0, t = 0.0;
 };
 
+// What the contacts of one force loop dissipated in this step (energy_ledger.h says how each is counted), kept
+// as the few multiply-adds a contact can afford. It is the contact law's sink. The two terms every touching
+// contact adds to are local (registers); friction and the drag, which the loop's registers cannot all hold
+// without spilling the hot ones, go straight to the ledger's memory (`friction`, J/m, and `drag_power`, W/m).
+struct Dissipation {
+  double normal = 0.0, tangential = 0.0;  // W/m: the dashpots' powers
+  double* friction = nullptr;             // J/m
+  double* drag_power = nullptr;           // W/m
+  double half_ks = 0.0;                   // ks / 2 of the loop's interaction class
+  double dt = 0.0;
+
+  // The clip: the spring energy the no-tension clip drops (the spring force at vn did no work), and the
+  // tangential history it ends.
+  void clipped(double spring_force, double vn, double shear_before) {
+    normal += spring_force * vn;
+    *friction += half_ks * shear_before * shear_before;
+  }
+  void pushed(double eta_n, double vn) { normal += eta_n * vn * vn; }
+  void stuck(double eta_s, double vs) { tangential += eta_s * vs * vs; }
+  // -fs vs dt, less what the spring gained: ks/2 (after^2 - before^2).
+  void slipped(double before, double after, double fs, double vs) {
+    *friction += half_ks * (before * before - after * after) - fs * vs * dt;
+  }
+};
+
+// A contact's history ends (separated, or out of reach). Its tangential spring is not booked: once apart it
+// holds at most (mu fn)^2 / (2 ks) of the last touching step's fn (the Coulomb cap cut it back as fn fell),
+// an O(dt^2) leftover of the discrete separation that belongs in the residual, and leaving it there spares
+// every candidate that does not touch (most of them) a test.
+inline void end_history(ContactState& c) { c.shear = 0.0; }
+
+// One law for particle-particle and particle-wall slots (only the geometry differs): the spring, dashpot
+// and Coulomb law while touching, history ended otherwise, plus the water drag, which also acts across the
+// film. Returns the normal and tangential force on the partner j, and adds what it dissipated to `d`.
 template <bool kWater>
 inline std::pair<double, double> slot_force(const ContactLaw& law, ContactState& c, double overlap, double vn,
-                                            double vs, double dt, InverseMass inv) {
+                                            double vs, double dt, InverseMass inv, Dissipation& d) {
   double fn = 0.0, fs = 0.0;
   if (overlap > 0.0) {
-    const ContactForce f = spring_dashpot_coulomb(law, c, overlap, vn, vs, dt);
+    const ContactForce f = spring_dashpot_coulomb(law, c, overlap, vn, vs, dt, d);
     fn = f.fn;
     fs = f.fs;
   } else {
-    c.shear = 0.0;
+    end_history(c);
   }
   if constexpr (kWater) {
-    fn += water_drag_limited(c.drag, vn, inv.n, dt);
-    fs += water_drag_limited(c.drag, vs, inv.t, dt);
+    const double dn = water_drag_limited(c.drag, vn, inv.n, dt), ds = water_drag_limited(c.drag, vs, inv.t, dt);
+    fn += dn;
+    fs += ds;
+    *d.drag_power -= dn * vn + ds * vs;
   }
   return {fn, fs};
+}
+
+inline Dissipation dissipation_for(const ContactLaw& law, double dt, EnergyLedger& ledger, double& drag_power) {
+  Dissipation d;
+  d.friction = &ledger.friction;
+  d.drag_power = &drag_power;
+  d.half_ks = 0.5 * law.ks;
+  d.dt = dt;
+  return d;
+}
+
+// The step's dashpot powers into the ledger, and the drag's.
+inline void book(EnergyLedger& l, const Dissipation& d, double& drag_power) {
+  l.normal_damping += d.normal * d.dt;
+  l.tangential_damping += d.tangential * d.dt;
+  l.drag += drag_power * d.dt;
+  drag_power = 0.0;
 }
 
 // The closest point of a wall element to a disk's centre, as an offset from the centre and its squared
@@ -183,6 +233,7 @@ void Simulation::pair_forces() {
   double* fx = fx_.data();
   double* fy = fy_.data();
   double* tq = torque_.data();
+  Dissipation lost = dissipation_for(law, dt, ledger_, drag_power_);
   for (PairSlot& c : detector_.pairs()) {
     const auto i = static_cast<std::size_t>(c.i), j = static_cast<std::size_t>(c.j);
     const double dx = x[j] - x[i], dy = y[j] - y[i];
@@ -190,7 +241,7 @@ void Simulation::pair_forces() {
     const double touch = r[i] + r[j];
     const double far = touch + reach;
     if (d2 >= far * far) {
-      c.contact.shear = 0.0;
+      end_history(c.contact);
       continue;
     }
     const double d = std::sqrt(d2);
@@ -213,7 +264,7 @@ void Simulation::pair_forces() {
       inv.n = im[i] + im[j];
       inv.t = inv.n + li * li * ii[i] + lj * lj * ii[j];
     }
-    const auto [fn, fs] = slot_force<kWater>(law, c.contact, overlap, vn, vs, dt, inv);
+    const auto [fn, fs] = slot_force<kWater>(law, c.contact, overlap, vn, vs, dt, inv, lost);
     // Force on j: fn n + fs t, t = (-ny, nx); on i the opposite. Both get torque -fs * lever.
     const double fxj = fn * nx - fs * ny, fyj = fn * ny + fs * nx;
     fx[j] += fxj;
@@ -223,6 +274,7 @@ void Simulation::pair_forces() {
     tq[i] -= fs * li;
     tq[j] -= fs * lj;
   }
+  book(ledger_, lost, drag_power_);
 }
 
 template <bool kWater, bool kRecord>
@@ -236,6 +288,7 @@ void Simulation::wall_forces() {
     std::fill(seg_fy_.begin(), seg_fy_.end(), 0.0);
     std::fill(seg_moment_.begin(), seg_moment_.end(), 0.0);
   }
+  Dissipation lost = dissipation_for(law, dt, ledger_, drag_power_);
   WallSlot* const end = detector_.wall_pairs().data() + detector_.wall_pairs().size();
   for (WallSlot* slot = detector_.wall_pairs().data(); slot != end; ++slot) {
     WallSlot& c = *slot;
@@ -252,7 +305,7 @@ void Simulation::wall_forces() {
     WallGap g;
     if (!owned_gap(s, segments_, px, py, g)) {
       if (c.contact.shear != 0.0) [[unlikely]] carry_across_joint(slot, end, segments_, state_, reach);
-      c.contact.shear = 0.0;
+      end_history(c.contact);  // what was not carried to the neighbour
       continue;
     }
     double d, nx, ny;
@@ -264,7 +317,7 @@ void Simulation::wall_forces() {
     } else {
       const double far = ri + reach;
       if (g.d2 >= far * far) {
-        c.contact.shear = 0.0;
+        end_history(c.contact);
         continue;
       }
       d = std::sqrt(g.d2);
@@ -287,7 +340,7 @@ void Simulation::wall_forces() {
       inv.n = state_.inv_mass[i];
       inv.t = inv.n + li * li * state_.inv_inertia[i];
     }
-    const auto [fn, fs] = slot_force<kWater>(law, c.contact, overlap, vn, vs, dt, inv);
+    const auto [fn, fs] = slot_force<kWater>(law, c.contact, overlap, vn, vs, dt, inv, lost);
     const double fxw = fn * nx - fs * ny, fyw = fn * ny + fs * nx;  // force on the wall
     fx_[i] -= fxw;
     fy_[i] -= fyw;
@@ -299,11 +352,14 @@ void Simulation::wall_forces() {
       seg_moment_[k] += cx * fyw - cy * fxw;
     }
   }
+  book(ledger_, lost, drag_power_);
 }
 
 // Leapfrog (Cundall's central differences): v(t+dt/2) = v(t-dt/2) + dt F(t)/m, x(t+dt) = x(t) + dt v(t+dt/2).
 // Global damping -C v is taken at mid-step, (v+ + v-)/2, which keeps it unconditionally stable:
 // v+ = (v- (1 - c) + dt a) / (1 + c), c = C dt / (2 m).
+// The ledger gets the damping's work with that same mid-step velocity, which is what the kinetic energy
+// sees (m (v+^2 - v-^2) / 2 = dt F . (v+ + v-) / 2 exactly); gravity's needs nothing here (gravity_work()).
 template <bool kDamping>
 void Simulation::integrate() {
   const double dt = terms_.dt;
@@ -323,15 +379,20 @@ void Simulation::integrate() {
   const double* im = state_.inv_mass.data();
   const double* ii = state_.inv_inertia.data();
   const std::uint8_t* alive = state_.alive.data();
+  [[maybe_unused]] double sum_v2 = 0.0, sum_w2 = 0.0;  // of twice the mid-step velocities, squared
   for (std::size_t i = 0; i < n; ++i) {
     if (im[i] == 0.0 || !alive[i]) continue;  // fixed or removed
     const double ax = fx_[i] * im[i] + gx, ay = fy_[i] * im[i] + gy;
     const double alpha = torque_[i] * ii[i];
     if constexpr (kDamping) {
       const double c = ct * im[i], d = cr * ii[i];
-      vx[i] = (vx[i] * (1.0 - c) + dt * ax) / (1.0 + c);
-      vy[i] = (vy[i] * (1.0 - c) + dt * ay) / (1.0 + c);
-      w[i] = (w[i] * (1.0 - d) + dt * alpha) / (1.0 + d);
+      const double vx0 = vx[i], vy0 = vy[i], w0 = w[i];
+      vx[i] = (vx0 * (1.0 - c) + dt * ax) / (1.0 + c);
+      vy[i] = (vy0 * (1.0 - c) + dt * ay) / (1.0 + c);
+      w[i] = (w0 * (1.0 - d) + dt * alpha) / (1.0 + d);
+      const double sx = vx0 + vx[i], sy = vy0 + vy[i], sw = w0 + w[i];
+      sum_v2 += sx * sx + sy * sy;
+      sum_w2 += sw * sw;
     } else {
       vx[i] += dt * ax;
       vy[i] += dt * ay;
@@ -341,6 +402,8 @@ void Simulation::integrate() {
     y[i] += dt * vy[i];
     th[i] += dt * w[i];
   }
+  // C v_mid^2 dt = (C dt / 2) (2 v_mid)^2 / 2, and ct, cr are C dt / 2 and D dt / 2.
+  if constexpr (kDamping) ledger_.global_damping += 0.5 * (ct * sum_v2 + cr * sum_w2);
 }
 
 // Cold paths of the force loops: keep the first event only. A pair names its smaller disk (the one whose
@@ -365,6 +428,24 @@ void Simulation::note_event(StepEvent::Kind kind, std::int32_t i, std::int32_t p
   event_ = e;
 }
 
+namespace {
+void add_to_book(GravityBook& b, const ParticleState& s, std::size_t i) {
+  const double m = s.mass[i];
+  b.mx += m * s.x[i];
+  b.my += m * s.y[i];
+  b.mvx += m * s.vx[i];
+  b.mvy += m * s.vy[i];
+}
+}  // namespace
+
+GravityBook gravity_book(const ParticleState& s) {
+  GravityBook b;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.mobile(i)) add_to_book(b, s, i);
+  }
+  return b;
+}
+
 std::int64_t Simulation::remove_outside(Vec2d lo, Vec2d hi) {
   std::int64_t count = 0;
   for (std::size_t i = 0; i < state_.size(); ++i) {
@@ -372,6 +453,8 @@ std::int64_t Simulation::remove_outside(Vec2d lo, Vec2d hi) {
     const double x = state_.x[i], y = state_.y[i];
     // A NaN position is not "outside": the watchdog reports it instead of silently removing it.
     if (x < lo.x || x > hi.x || y < lo.y || y > hi.y) {
+      ledger_.removed += state_.kinetic_energy(i);
+      add_to_book(ledger_.book_removed, state_, i);
       state_.alive[i] = 0;
       state_.vx[i] = state_.vy[i] = state_.omega[i] = 0.0;
       detector_.remove_particle(static_cast<std::int32_t>(i));
@@ -425,11 +508,32 @@ EnergyMeasure Simulation::measure_energy() const {
   const ParticleState& s = state_;
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (!s.mobile(i)) continue;
-    const double inertia = 0.5 * s.mass[i] * s.radius[i] * s.radius[i];
-    e.kinetic += 0.5 * s.mass[i] * (s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i]) + 0.5 * inertia * s.omega[i] * s.omega[i];
+    e.kinetic += s.kinetic_energy(i);
     e.potential -= s.mass[i] * (terms_.gravity.x * s.x[i] + terms_.gravity.y * s.y[i]);
   }
   return e;
+}
+
+void Simulation::begin_ledger() {
+  ledger_ = EnergyLedger{};
+  ledger_.start = measure_energy().kinetic + measure_contacts().elastic_energy;
+  ledger_.book_at_start = gravity_book(state_);
+}
+
+// Summed over the steps, gravity's work with the mid-step velocity telescopes: m g . v_mid dt =
+// m g . (x(t+dt) - x(t)) - dt/2 m g . (v(t+dt/2) - v(t-dt/2)), for every disk while it was in the domain.
+double Simulation::gravity_work() const {
+  const GravityBook now = gravity_book(state_), &a = ledger_.book_at_start, &r = ledger_.book_removed;
+  const double gx = terms_.gravity.x, gy = terms_.gravity.y, half_dt = 0.5 * terms_.dt;
+  const double moved = gx * (now.mx - a.mx + r.mx) + gy * (now.my - a.my + r.my);
+  const double sped = gx * (now.mvx - a.mvx + r.mvx) + gy * (now.mvy - a.mvy + r.mvy);
+  return moved - half_dt * sped;
+}
+
+EnergyLedger Simulation::ledger() const {
+  EnergyLedger l = ledger_;
+  l.gravity_work = gravity_work();
+  return l;
 }
 
 void Simulation::restore_history(const std::vector<PairHistory>& pairs, const std::vector<WallHistory>& walls) {

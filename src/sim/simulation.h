@@ -10,6 +10,7 @@
 
 #include "model/particle_state.h"
 #include "model/wall_segments.h"
+#include "sim/energy_ledger.h"
 #include "sim/model_terms.h"
 #include "world/contact_detector.h"
 
@@ -92,6 +93,12 @@ class Simulation {
   // Kinetic and gravitational energy; `elastic` is left 0 (it comes with measure_contacts()).
   EnergyMeasure measure_energy() const;
 
+  // Where the energy went since the ledger began (sim/energy_ledger.h). begin_ledger() starts it from the
+  // state now (a run's start, contact histories restored); restore_ledger() continues a checkpoint's.
+  EnergyLedger ledger() const;  // O(N): gravity's work is computed from the state (simulation.cpp)
+  void begin_ledger();
+  void restore_ledger(const EnergyLedger& ledger) { ledger_ = ledger; }
+
   // Force on each wall segment from the last step (only for segments that record; zero otherwise).
   const std::vector<double>& segment_force_x() const { return seg_fx_; }
   const std::vector<double>& segment_force_y() const { return seg_fy_; }
@@ -108,6 +115,7 @@ class Simulation {
   void integrate();
   void init_pair(PairSlot& p) const;
   void init_wall(WallSlot& w) const;
+  double gravity_work() const;
   void note_event(StepEvent::Kind kind, std::int32_t i, std::int32_t partner, bool wall, double overlap);
 
   ModelTerms terms_;
@@ -121,10 +129,15 @@ class Simulation {
   double reach_ = 0.0;  // water gap
   double watched_ratio_ = std::numeric_limits<double>::infinity();
   std::optional<StepEvent> event_;
+  EnergyLedger ledger_;
+  double drag_power_ = 0.0;  // W/m, the drag's power in the force loop under way
   std::vector<double> fx_, fy_, torque_;
   std::vector<double> seg_fx_, seg_fy_, seg_moment_;
   std::vector<double> seg_base_x_, seg_base_y_;  // base point of each segment's wall
 };
+
+// The sums over the mobile disks of `s` that gravity's work is computed from.
+GravityBook gravity_book(const ParticleState& s);
 
 // The simulation of a scene (its model terms and wall elements) from `state`, at `steps` steps after
 // `time_origin`: the one place a Simulation is made from a scene.
