@@ -21,6 +21,7 @@
 #include "common/format.h"
 #include "io/atomic_file.h"
 #include "io/checkpoint.h"
+#include "model/perturbation.h"
 #include "plots/plot_figures.h"
 #include "scene/scene_error.h"
 #include "version.h"
@@ -129,8 +130,9 @@ StartState from_checkpoint(const Checkpoint& c, const Scene& scene) {
   return s;
 }
 
-// Resumed: the checkpoint. A chained scene: its prerequisite's state, with this scene's clock and without
-// the wall histories (they belong to the prerequisite's geometry). The root: its own particles.
+// Resumed: the checkpoint. A chained scene: its prerequisite's state, with this scene's clock, without the wall
+// histories (they belong to the prerequisite's geometry) and moved by its particles.perturbation when it has
+// one (a root scene's is in its own particles, model/scene_particles.h). The root: its own particles.
 std::optional<StartState> start_state(const RunRequest& req, int& status) {
   if (req.resume) return from_checkpoint(req.resume->checkpoint, req.scene());
   if (req.index == 0) {
@@ -145,6 +147,7 @@ std::optional<StartState> start_state(const RunRequest& req, int& status) {
   s.time_origin = scene.start->clock ? *scene.start->clock : c->time();
   s.steps = 0;
   s.walls.clear();
+  if (scene.particles.perturbation) perturb_particles(*scene.particles.perturbation, s.particles);
   return s;
 }
 

@@ -1,6 +1,7 @@
 #include "model/scene_particles.h"
 
 #include "model/particle_generator.h"
+#include "model/perturbation.h"
 
 namespace debrisbox {
 
@@ -25,6 +26,7 @@ ParticleState initial_state(const Scene& scene) {
     if (p.fixed) s.vx[i] = s.vy[i] = s.omega[i] = 0.0;
     s.set_mass_properties(i, scene.density);
   }
+  if (scene.particles.perturbation) perturb_particles(*scene.particles.perturbation, s);
   return s;
 }
 

@@ -6,7 +6,8 @@
 
 namespace debrisbox {
 
-// The scene's listed disks, then its generated ones (ids in that order), masses set from its density.
+// The scene's listed disks, then its generated ones (ids in that order), masses set from its density, then
+// moved by particles.perturbation when the scene has one (model/perturbation.h).
 // Throws SceneError when the generator cannot place its disks.
 ParticleState initial_state(const Scene& scene);
 

@@ -64,6 +64,10 @@ constexpr std::int64_t kMaxParticles = 10'000'000;
 // /watchdog/max_overlap_ratio (<= 2) says: the centres of two disks overlapping by r (2 - 0.1) stay at least a
 // tenth of the smaller radius apart, so that the line of centres, which gives the contact normal, is defined.
 constexpr double kMaxAcceptedOverlapRatio = 1.9;
+// m: the largest particles.perturbation. A perturbation is a nudge that leaves the assembly as it was but for
+// chaos (`debrisbox verify` uses 1e-9 m); 1 mm is already a 150th of the paper's smallest radius and 10^6 times
+// that. Anything larger makes another assembly, not a perturbed one: move the disks or change the seed.
+constexpr double kMaxPerturbation = 1e-3;
 
 constexpr const char* kNs = "N\u00b7s/m";    // N·s/m
 constexpr const char* kNms = "N\u00b7m\u00b7s";  // N·m·s
@@ -349,17 +353,40 @@ void check_particle_count(const JsonReader& p, const ParticleSource& ps) {
                    std::to_string(in_count ? count : boulders) + " (" + sum + ")");
 }
 
-// particles: required, except in a scene that continues another one (`start`), whose disks come from that
-// scene's state; there they would be ignored, so they are refused.
-void read_particles(const JsonReader& r, Scene& s) {
-  if (r.has("particles") && r.has("start")) {
-    r.object("particles", {"list", "generator", "overlaps"}, "an object").fail(
-        "no particles block in a scene with /start (its disks come from the scene it starts from)",
-        "a particles block");
+// particles.perturbation (optional): {"displacement": m, "seed": integer}. Absent: nothing is written to the
+// effective JSON, so that every scene without it keeps its hash.
+std::optional<Perturbation> read_perturbation(const JsonReader& p) {
+  if (!p.has("perturbation")) return std::nullopt;
+  const JsonReader o = p.object("perturbation", {"displacement", "seed"},
+                                "a perturbation {\"displacement\": m, \"seed\": integer}");
+  Perturbation q;
+  q.displacement = o.number("displacement", NumberRule::interval(0.0, true, kMaxPerturbation, false), "m");
+  q.seed = o.uint64_or("seed", q.seed);
+  return q;
+}
+
+// A scene that continues another one (`start`) takes its disks from that scene's state: its particles block
+// may only perturb them; disks of its own would be ignored, so they are refused (at /particles, naming the key).
+void read_continued_particles(const JsonReader& r, Scene& s) {
+  const JsonReader p = r.object("particles", {"list", "generator", "overlaps", "perturbation"},
+                                "an object {\"perturbation\": {...}} (in a scene with /start)");
+  const std::string expected = "a particles block holding only \"perturbation\" in a scene with /start (its disks "
+                               "come from the scene it starts from), or none";
+  for (const char* key : {"list", "generator", "overlaps"}) {
+    if (p.has(key)) p.fail(expected, std::string("a particles block with \"") + key + "\"");
   }
-  if (r.has("start")) return;
-  const JsonReader p =
-      r.object("particles", {"list", "generator", "overlaps"}, "an object with \"list\" and/or \"generator\"");
+  if (!p.has("perturbation")) p.fail(expected);
+  s.particles.perturbation = read_perturbation(p);
+}
+
+// particles: required, except in a scene that continues another one (`start`; read_continued_particles).
+void read_particles(const JsonReader& r, Scene& s) {
+  if (r.has("start")) {
+    if (r.has("particles")) read_continued_particles(r, s);
+    return;
+  }
+  const JsonReader p = r.object("particles", {"list", "generator", "overlaps", "perturbation"},
+                                "an object with \"list\" and/or \"generator\"");
   if (!p.has("list") && !p.has("generator")) {
     p.fail("at least one of \"list\" (explicit disks) or \"generator\" (log-normal radii)");
   }
@@ -372,6 +399,7 @@ void read_particles(const JsonReader& r, Scene& s) {
     s.particles.generator = read_generator(g);
   }
   s.particles.overlaps = read_overlap_policy(p);
+  s.particles.perturbation = read_perturbation(p);
   check_particle_count(p, s.particles);
 }
 

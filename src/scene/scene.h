@@ -42,10 +42,20 @@ struct LogNormalGenerator {
 // or accept overlaps up to what the law means (a heap settled by another code; docs/scene-format.md).
 enum class OverlapPolicy { refuse, accept };
 
+// Every mobile disk of the start state moved by `displacement` in a direction of its own, drawn from a generator
+// seeded with `seed` (scene `particles.perturbation`): the same assembly but for a nudge far below any grain's
+// size, so that two runs differ by chaos alone (`debrisbox verify`; model/perturbation.h).
+struct Perturbation {
+  double displacement = 0.0;  // m
+  std::uint64_t seed = 1;
+};
+
 struct ParticleSource {
   std::vector<ParticleSpec> list;             // ids 0 .. list.size()-1, in file order
   std::optional<LogNormalGenerator> generator;  // ids after the list
   OverlapPolicy overlaps = OverlapPolicy::refuse;
+  // Applied to the listed and generated disks, or (in a scene with `start`) to the state taken over.
+  std::optional<Perturbation> perturbation;
 };
 
 // A named polyline of wall elements. Each polyline edge is split into equal elements no longer
