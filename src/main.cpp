@@ -11,6 +11,7 @@
 #include "app/render_run.h"
 #include "app/run_scene.h"
 #include "app/sweep_command.h"
+#include "app/verify_command.h"
 #include "scene/scene_error.h"
 #include "version.h"
 
@@ -31,6 +32,7 @@ struct Commands {
   CLI::App* check = nullptr;
   std::string check_file;
   std::vector<std::string> check_sets;
+  std::string check_verify;
   CLI::App* bench = nullptr;
   BenchOptions bench_options;
   CLI::App* compare = nullptr;
@@ -42,6 +44,11 @@ struct Commands {
   SweepOptions sweep_options;
   CLI::Option* sweep_jobs = nullptr;
   int jobs = 0;
+  CLI::App* verify = nullptr;
+  VerifyOptions verify_options;
+  CLI::Option* verify_seeds = nullptr;
+  CLI::Option* verify_jobs = nullptr;
+  int verify_seed_count = 0, verify_job_count = 0;
 };
 
 constexpr const char* kSetHelp =
@@ -65,6 +72,8 @@ void add_check_command(CLI::App& app, Commands& c) {
   c.check = app.add_subcommand("check", "validate a scene and print what will be simulated");
   c.check->add_option("scene", c.check_file, "scene file (JSON)")->required()->check(CLI::ExistingFile);
   c.check->add_option("--set", c.check_sets, kSetHelp);
+  c.check->add_option("--verify", c.check_verify,
+                      "folder of a `debrisbox verify` result whose advice to print (default out/verify/)");
 }
 
 void add_bench_command(CLI::App& app, Commands& c) {
@@ -116,8 +125,25 @@ void add_sweep_command(CLI::App& app, Commands& c) {
   c.sweep->add_flag("--no-render", o.no_plots, "no plots (sweep.csv only)");
 }
 
+void add_verify_command(CLI::App& app, Commands& c) {
+  c.verify = app.add_subcommand("verify", "how far the results can be trusted: seeds, perturbations, dt and Kn");
+  VerifyOptions& o = c.verify_options;
+  c.verify->add_flag("--quick", o.quick, "the analytic part and a reduced scene part (a small flow), under two minutes");
+  c.verify->add_option("-o,--output", o.output_dir, "verify folder (default out/verify/)");
+  c.verify_seeds = c.verify->add_option("--seeds", c.verify_seed_count,
+                                        "generator seeds and perturbations per scene (default 4 quick, 16 full)");
+  c.verify_jobs = c.verify->add_option("--jobs", c.verify_job_count, "runs at once (default: one per core)");
+  c.verify->add_option("--cache", o.cache_dir, "folder for cached prerequisite states (default out/.cache/)");
+  c.verify->add_flag("-q,--quiet", o.quiet, "no progress lines and no report");
+}
+
 int dispatch(const CLI::App& app, Commands& c) {
-  if (*c.check) return check_command(c.check_file, parse_overrides(c.check_sets));
+  if (*c.check) return check_command(c.check_file, parse_overrides(c.check_sets), c.check_verify);
+  if (*c.verify) {
+    if (c.verify_seeds->count() > 0) c.verify_options.seeds = c.verify_seed_count;
+    if (c.verify_jobs->count() > 0) c.verify_options.jobs = c.verify_job_count;
+    return verify_command(c.verify_options);
+  }
   if (*c.bench) return bench_command(c.bench_options);
   if (*c.compare) return compare_command(c.run_a, c.run_b, c.compare_every);
   if (*c.render) return render_command(c.render_options);
@@ -146,6 +172,7 @@ int main(int argc, char** argv) {
   add_compare_command(app, commands);
   add_render_command(app, commands);
   add_sweep_command(app, commands);
+  add_verify_command(app, commands);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

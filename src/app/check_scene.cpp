@@ -3,17 +3,22 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "app/run_scene.h"
 #include "app/scene_plan.h"
+#include "app/verify_advice.h"
 #include "common/format.h"
+#include "io/atomic_file.h"
 #include "model/wall_segments.h"
 #include "scene/list_overlap.h"
 #include "scene/scene_error.h"
+#include "verify/analytic_cases.h"
 
 namespace debrisbox {
 
@@ -127,6 +132,29 @@ void print_time_and_cost(const Scene& s, const StepLimit& lim, std::size_t parti
               s.time.output_interval);
   std::printf("estimated cost: %.4g particle-steps (about %.0f s at %.0f M particle-steps/s)\n", cost,
               cost / kNominalParticleStepsPerSecond, kNominalParticleStepsPerSecond / 1e6);
+}
+
+// What the analytic cases of `debrisbox verify` (src/verify/analytic_cases.h) give at the scene's own
+// Δt/Δt_c: the error each dissipative quantity carries against its closed form (the cases use the paper's
+// springs; a scene's restitution between theirs errs between theirs). Milliseconds to a second: they run here.
+void print_expected_error(double ratio) {
+  std::vector<AnalyticResult> results;
+  try {
+    results = run_analytic_at(ratio);
+  } catch (const std::invalid_argument&) {
+    std::printf("analytic error at dt/dt_c = %.4g: beyond the analytic cases (0 < dt/dt_c <= 1)\n", ratio);
+    return;
+  }
+  std::printf("analytic error expected at dt/dt_c = %.4g (debrisbox verify's cases against their closed forms):\n", ratio);
+  double exact = 0.0;
+  for (const AnalyticResult& a : results) {
+    if (a.expected_order == 0) {
+      exact = std::max(exact, a.error);
+      continue;
+    }
+    std::printf("  %-48s %.2g\n", a.quantity.c_str(), a.error);
+  }
+  std::printf("  rolling, sliding, slide-to-roll, stacks (constant forces: exact at any dt) %.1g\n", exact);
 }
 
 // ---- hazards a user can see before running: figures, then warnings ----
@@ -273,9 +301,35 @@ void print_warnings(const ScenePlan& plan, const ParticleRanges& r, const Plausi
   }
 }
 
+// The advice of `debrisbox verify` for the scene's family, from DIR/verify.json: printed when it has the family;
+// a folder given (`--verify DIR`) without a readable verify.json, or without the family, is said so.
+void print_verify_advice(const Scene& s, const std::string& verify_dir) {
+  const bool given = !verify_dir.empty();
+  const std::filesystem::path file = std::filesystem::path(given ? verify_dir : "out/verify") / "verify.json";
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) {
+    if (given) {
+      std::printf("verify: no verify result in %s (debrisbox verify -o %s makes one)\n", file.string().c_str(),
+                  verify_dir.c_str());
+    }
+    return;
+  }
+  try {
+    const VerifyResult r = parse_verify_json(read_file(file), file.string());
+    const FamilyAdvice* f = find_family(r, s.name);
+    if (!f) {
+      if (given) std::printf("verify: %s has no result for the %s family\n", file.string().c_str(), s.name.c_str());
+      return;
+    }
+    for (const std::string& line : advice_lines(r, *f)) std::printf("%s\n", line.c_str());
+  } catch (const std::exception& e) {
+    std::printf("verify: %s\n", e.what());
+  }
+}
+
 }  // namespace
 
-int check_command(const std::string& scene_file, const std::vector<Override>& overrides) {
+int check_command(const std::string& scene_file, const std::vector<Override>& overrides, const std::string& verify_dir) {
   ScenePlan plan;
   try {
     plan = plan_scene(scene_file, overrides);
@@ -297,11 +351,13 @@ int check_command(const std::string& scene_file, const std::vector<Override>& ov
   print_class("particle-wall", s.particle_wall, r.m_lo, r.m_hi, true);
   print_terms(s);
   print_time_and_cost(s, plan.limits.back(), p.size());
+  print_expected_error(s.time.dt / plan.limits.back().critical);
   const PlausibleSpeed v = plausible_speed(s, p, scene_domain(s, p));
   print_speeds(s, v, r.r_lo);
   const std::optional<ListOverlaps> overlaps = initial_overlaps(plan);
   print_overlaps(plan, overlaps);
   print_warnings(plan, r, v, overlaps);
+  print_verify_advice(s, verify_dir);
   return kExitDone;
 }
 
