@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 
 #include "scene/scene_error.h"
 
@@ -139,9 +140,19 @@ bool RunLoop::stop_condition_met() const {
   return sim_.measure_energy().kinetic / mobile < scene_.stop->kinetic_energy_per_particle;
 }
 
+namespace {
+// CPU seconds this thread has used (the frame worker's are its own).
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+}  // namespace
+
 RunResult RunLoop::run(bool fresh) {
   RunResult result;
   const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = thread_cpu_seconds();
   const std::int64_t first_step = sim_.steps();
   if (fresh) {
     sim_.begin_ledger();
@@ -170,6 +181,7 @@ RunResult RunLoop::run(bool fresh) {
   if (result.end == RunResult::End::end_time && stopped_) result.end = RunResult::End::stop_condition;
   result.steps = sim_.steps() - first_step;
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.cpu_seconds = thread_cpu_seconds() - cpu_start;
   return result;
 }
 

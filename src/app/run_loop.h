@@ -31,6 +31,7 @@ struct RunResult {
   std::int64_t steps = 0;
   double particle_steps = 0.0;
   double wall_seconds = 0.0;
+  double cpu_seconds = 0.0;     // the run loop's thread: what the simulation cost, whatever else shares the cores
 };
 
 class RunLoop {

@@ -221,6 +221,7 @@ nlohmann::json process_json(const RunRequest& req, const RunResult& result, cons
   const double wall = result.wall_seconds;
   const double simulated = static_cast<double>(result.steps) * sim.terms().dt;
   nlohmann::json p = {{"wall_time_s", wall},
+                      {"cpu_time_s", result.cpu_seconds},
                       {"steps", result.steps},
                       {"particle_steps_per_s", wall > 0.0 ? result.particle_steps / wall : 0.0},
                       {"real_time_factor", wall > 0.0 ? simulated / wall : 0.0}};

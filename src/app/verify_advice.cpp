@@ -30,7 +30,7 @@ json variant_json(const VariantSummary& v) {
           {"dt_factor", number(v.dt_factor)},
           {"kn_factor", number(v.kn_factor)},
           {"exit_status", v.status ? json(*v.status) : json(nullptr)},
-          {"wall_time_s", number(v.wall_s)},
+          {"cpu_time_s", number(v.cpu_s)},
           {"speedup", number(v.speedup)},
           {"largest_error_seed", number(v.largest_seed_error)},
           {"largest_error_seed_quantity", v.largest_seed_quantity},
@@ -47,7 +47,7 @@ VariantSummary variant_of(const json& j) {
   v.dt_factor = number_of(j, "dt_factor");
   v.kn_factor = number_of(j, "kn_factor");
   if (j.contains("exit_status") && j["exit_status"].is_number_integer()) v.status = j["exit_status"].get<int>();
-  v.wall_s = number_of(j, "wall_time_s");
+  v.cpu_s = number_of(j, "cpu_time_s");
   v.speedup = number_of(j, "speedup");
   v.largest_seed_error = number_of(j, "largest_error_seed");
   v.largest_seed_quantity = j.value("largest_error_seed_quantity", "");
@@ -138,7 +138,7 @@ FamilyAdvice family_advice(const SceneStudy& s) {
   f.advice = s.advice;
   for (std::size_t k = 0; k + 1 < s.verdicts.size(); ++k) {
     const VariantVerdict& v = s.verdicts[k];
-    f.variants.push_back(VariantSummary{v.name, v.dt, v.dt_factor, v.kn_factor, v.status, v.wall_s, v.speedup,
+    f.variants.push_back(VariantSummary{v.name, v.dt, v.dt_factor, v.kn_factor, v.status, v.cpu_s, v.speedup,
                                         v.largest_seed_error, v.largest_seed_quantity, v.energy_residual,
                                         v.max_overlap_ratio, v.within, v.strictly_within});
   }

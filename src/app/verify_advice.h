@@ -17,7 +17,7 @@ struct VariantSummary {
   std::string name;
   double dt = 0.0, dt_factor = 1.0, kn_factor = 1.0;
   std::optional<int> status;
-  double wall_s = 0.0, speedup = 1.0, largest_seed_error = 0.0;
+  double cpu_s = 0.0, speedup = 1.0, largest_seed_error = 0.0;
   std::string largest_seed_quantity;
   double energy_residual = 0.0, max_overlap_ratio = 0.0;
   bool within = false, strictly_within = false;

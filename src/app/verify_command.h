@@ -4,7 +4,7 @@
 //   - the scene part: for each scene, N generator seeds of the chain's root (different assemblies: each
 //     headline quantity's seed mean and spread), N perturbations of the reference assembly by 10^-9 m
 //     (/particles/perturbation: chaos alone), then the reference seed at other Δt and softer Kn
-//     (app/verify_plan.h), each variant's deviation in units of both spreads beside its wall time, energy
+//     (app/verify_plan.h), each variant's deviation in units of both spreads beside its CPU time (the run loop thread's: runs share the cores), energy
 //     residual and largest overlap, and the advice: the largest Δt and the softest Kn within the criterion
 //     (app/verify_stats.h) with the speed-up each buys.
 // Full: the paper's scenes dry_avalanche, debris_flow, wall_impact and deposition (their root, the compaction,

@@ -18,14 +18,14 @@ std::string cell_text(const std::string& s) {
   return out;
 }
 
-// x (largest error in seed spreads), y (wall time), the variant, within (1/0), kind (0 variant, 1 median).
+// x (largest error in seed spreads), y (CPU time), the variant, within (1/0), kind (0 variant, 1 median).
 std::string datablock(const SceneStudy& s, std::size_t i) {
-  std::string b = "$scene" + std::to_string(i + 1) + " << EOD\n# largest error (seed spreads), wall time (s), variant, "
+  std::string b = "$scene" + std::to_string(i + 1) + " << EOD\n# largest error (seed spreads), CPU time (s), variant, "
                   "within the criterion, perturbations' median\n";
   for (std::size_t k = 0; k < s.verdicts.size(); ++k) {
     const VariantVerdict& v = s.verdicts[k];
     const bool median = k + 1 == s.verdicts.size();
-    const double x = v.largest_seed_error, y = v.wall_s;
+    const double x = v.largest_seed_error, y = v.cpu_s;
     b += number(std::isfinite(x) ? x : NAN) + "," + number(y > 0 ? y : NAN) + "," + cell_text(v.name) + "," +
          (v.within ? "1" : "0") + "," + (median ? "1" : "0") + "\n";
   }
@@ -47,9 +47,9 @@ std::string plot_lines(const SceneStudy& s, std::size_t i) {
 std::string frontier_figure(const std::vector<SceneStudy>& studies) {
   const std::string count = std::to_string(studies.size()) + (studies.size() == 1 ? " scene" : " scenes");
   const std::string third = number(kSeedTolerance);
-  std::string b = "set title " + quote("debrisbox verify: wall time against the largest error (" + count + ")") + "\n";
+  std::string b = "set title " + quote("debrisbox verify: CPU time against the largest error (" + count + ")") + "\n";
   b += "set xlabel " + quote("largest |variant - reference| over the headline quantities, in seed spreads") + "\n";
-  b += "set ylabel " + quote("wall time of the run (s)") + "\nset logscale y\nset xrange [0:*]\n";
+  b += "set ylabel " + quote("CPU time of the run (s)") + "\nset logscale y\nset xrange [0:*]\n";
   b += "set offsets 0, graph 0.15, graph 0.1, graph 0.1\nset key below Left reverse\n";
   b += "set arrow from " + third + ", graph 0 to " + third + ", graph 1 nohead dt 2 lc 'grey40'\n";
   b += "set label " + quote("1/3 seed spread") + " at " + third + ", graph 0.97 left offset 0.5,0 font 'Sans,9'\n";

@@ -1,4 +1,4 @@
-// The frontier figure of `debrisbox verify` (app/verify_command.h): per scene, each variant's wall time against
+// The frontier figure of `debrisbox verify` (app/verify_command.h): per scene, each variant's CPU time against
 // its largest error in seed spreads, the variants within the criterion filled, the others open, the
 // perturbations' median (what chaos alone does) as a cross, a dashed line at a third of the seed spread. Drawn
 // by gnuplot (plots/gnuplot.h) into DIR/plots/frontier.png; its data are in the script (datablocks), so

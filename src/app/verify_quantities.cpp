@@ -99,7 +99,7 @@ RunMeasures read_run_measures(const fs::path& run_dir) {
   const std::optional<CsvTable> velocity = velocity_table(run_dir);
   RunMeasures m;
   m.quantities = run_quantities(summary, velocity ? &*velocity : nullptr);
-  m.wall_s = number_at(summary, {"process", "wall_time_s"});
+  m.cpu_s = number_at(summary, {"process", "cpu_time_s"});
   m.energy_residual = number_at(summary, {"energy", "residual_fraction"});
   m.max_overlap_ratio = largest_overlap(run_dir, summary);
   return m;

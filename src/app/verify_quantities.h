@@ -32,7 +32,7 @@ inline const std::vector<double> kFlowVelocityTimes = {2.0, 6.0, 10.0, 20.0};
 
 struct RunMeasures {
   Quantities quantities;
-  double wall_s = std::numeric_limits<double>::quiet_NaN();           // summary process.wall_time_s
+  double cpu_s = std::numeric_limits<double>::quiet_NaN();           // summary process.cpu_time_s (the run loop thread: runs share the cores)
   double energy_residual = std::numeric_limits<double>::quiet_NaN();  // summary energy.residual_fraction
   double max_overlap_ratio = std::numeric_limits<double>::quiet_NaN();  // largest of series.csv, else final
 };

@@ -36,7 +36,7 @@ std::string verdict_line(const VariantVerdict& v, bool median) {
   const std::string strict = v.strictly_within ? " (strict: yes)" : "";
   const std::string within = median ? "" : (v.within ? "yes" : "no") + strict;
   return "  " + padded(v.name, 21) + padded(cell(v.dt), 11) + padded(cell(v.kn_factor, "%.3g"), 6) +
-         padded(cell(v.wall_s, "%.3g"), 9) + padded(cell(v.speedup, "%.2f"), 9) + padded(error, 44) +
+         padded(cell(v.cpu_s, "%.3g"), 9) + padded(cell(v.speedup, "%.2f"), 9) + padded(error, 44) +
          padded(cell(v.energy_residual, "%.2g"), 10) + padded(cell(v.max_overlap_ratio, "%.3g"), 9) +
          (status.empty() ? within : status) + "\n";
 }
@@ -49,7 +49,7 @@ std::string scene_report(const SceneStudy& s, const VerifyResult& r) {
                   " m; dt " + format_double(s.dt, "%.4g") + " s, allowed up to " + format_double(s.allowed_dt, "%.4g") +
                   " s\n";
   t += quantity_lines(s);
-  t += "  " + padded("variant", 21) + padded("dt (s)", 11) + padded("Kn x", 6) + padded("wall (s)", 9) +
+  t += "  " + padded("variant", 21) + padded("dt (s)", 11) + padded("Kn x", 6) + padded("cpu (s)", 9) +
        padded("speed-up", 9) + padded("largest error, seed spreads (quantity)", 44) + padded("residual", 10) +
        padded("overlap", 9) + "within\n";
   for (std::size_t k = 0; k < s.verdicts.size(); ++k) t += verdict_line(s.verdicts[k], k + 1 == s.verdicts.size());

@@ -1,5 +1,5 @@
 // The terminal report of `debrisbox verify` (app/verify_command.h): per scene its quantities (reference,
-// seed mean and spread, perturbation spread) and its variants (Δt, Kn, wall time, speed-up, largest error,
+// seed mean and spread, perturbation spread) and its variants (Δt, Kn, CPU time, speed-up, largest error,
 // energy residual, largest overlap, within), then the advice.
 #pragma once
 

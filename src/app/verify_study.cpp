@@ -83,7 +83,7 @@ VariantVerdict verdict_of(const RunRecord& r, const std::vector<QuantityStats>& 
   VariantVerdict v;
   v.status = r.status;
   v.message = r.message;
-  v.wall_s = r.measures.wall_s;
+  v.cpu_s = r.measures.cpu_s;
   v.energy_residual = r.measures.energy_residual;
   v.max_overlap_ratio = r.measures.max_overlap_ratio;
   if (!r.done()) return v;
@@ -125,8 +125,8 @@ VariantVerdict perturbation_median(const SceneStudy& s, const SceneRuns& runs) {
   m.name = "perturbation_median";
   m.dt = s.dt;
   m.message = "median over the " + std::to_string(vs.size()) + " perturbed runs of the reference (chaos alone)";
-  m.wall_s = median_of(vs, [](const VariantVerdict& v) { return v.wall_s; });
-  m.speedup = s.reference_wall_s / m.wall_s;
+  m.cpu_s = median_of(vs, [](const VariantVerdict& v) { return v.cpu_s; });
+  m.speedup = s.reference_cpu_s / m.cpu_s;
   m.largest_seed_error = median_of(vs, [](const VariantVerdict& v) { return v.largest_seed_error; });
   m.largest_perturbation_error = median_of(vs, [](const VariantVerdict& v) { return v.largest_perturbation_error; });
   m.chaos_excess = median_of(vs, [](const VariantVerdict& v) { return v.chaos_excess; });
@@ -135,10 +135,10 @@ VariantVerdict perturbation_median(const SceneStudy& s, const SceneRuns& runs) {
   return m;
 }
 
-double reference_wall(const SceneRuns& runs) {
+double reference_cpu(const SceneRuns& runs) {
   std::vector<double> walls;
   for (const auto* group : {&runs.seeds, &runs.perturbations}) {
-    for (const RunRecord& r : *group) walls.push_back(r.done() ? r.measures.wall_s : kNaN);
+    for (const RunRecord& r : *group) walls.push_back(r.done() ? r.measures.cpu_s : kNaN);
   }
   return finite_median(walls);
 }
@@ -195,16 +195,16 @@ SceneStudy study_scene(const SceneStudyPlan& plan, const SceneRuns& runs) {
   for (const RunRecord& r : runs.perturbations) s.perturbations += r.done();
   for (const std::string& name : quantity_names(runs)) s.quantities.push_back(quantity_stats(name, runs));
   s.chaos_bound = chaos_bound_of(runs, s.quantities);
-  s.reference_wall_s = reference_wall(runs);
+  s.reference_cpu_s = reference_cpu(runs);
   s.perturbations_had_no_effect = no_effect(runs);
 
   VariantVerdict ref;
   if (!runs.seeds.empty()) ref = verdict_of(runs.seeds.front(), s.quantities, s.chaos_bound);
   ref.name = "reference";
   ref.dt = plan.dt;
-  ref.wall_s = s.reference_wall_s;
+  ref.cpu_s = s.reference_cpu_s;
   ref.speedup = 1.0;
-  if (ref.message.empty()) ref.message = "wall time: the median of the runs at the reference settings";
+  if (ref.message.empty()) ref.message = "CPU time: the median of the runs at the reference settings";
   s.verdicts.push_back(ref);
   for (std::size_t k = 0; k < plan.variants.size() && k < runs.variants.size(); ++k) {
     VariantVerdict v = verdict_of(runs.variants[k], s.quantities, s.chaos_bound);
@@ -212,7 +212,7 @@ SceneStudy study_scene(const SceneStudyPlan& plan, const SceneRuns& runs) {
     v.dt = plan.variants[k].dt;
     v.dt_factor = plan.variants[k].dt_factor;
     v.kn_factor = plan.variants[k].kn_factor;
-    v.speedup = s.reference_wall_s / v.wall_s;
+    v.speedup = s.reference_cpu_s / v.cpu_s;
     s.verdicts.push_back(v);
   }
   s.verdicts.push_back(perturbation_median(s, runs));

@@ -36,8 +36,8 @@ struct VariantVerdict {
   double dt = 0.0, dt_factor = 1.0, kn_factor = 1.0;
   std::optional<int> status;
   std::string message;
-  double wall_s = std::numeric_limits<double>::quiet_NaN();
-  double speedup = std::numeric_limits<double>::quiet_NaN();  // the reference's wall time / this one's
+  double cpu_s = std::numeric_limits<double>::quiet_NaN();
+  double speedup = std::numeric_limits<double>::quiet_NaN();  // the reference's CPU time / this one's
   double largest_seed_error = std::numeric_limits<double>::quiet_NaN();
   std::string largest_seed_quantity;
   double largest_perturbation_error = std::numeric_limits<double>::quiet_NaN();
@@ -60,7 +60,7 @@ struct SceneStudy {
   double dt = 0.0, allowed_dt = 0.0;
   std::size_t seeds = 0, perturbations = 0;
   double chaos_bound = std::numeric_limits<double>::quiet_NaN();  // the largest chaos excess of a perturbed run
-  double reference_wall_s = std::numeric_limits<double>::quiet_NaN();  // median over the runs at the reference
+  double reference_cpu_s = std::numeric_limits<double>::quiet_NaN();  // median over the runs at the reference
   std::vector<QuantityStats> quantities;
   // The reference first, then the variants (plan order), then "perturbation_median" (each number the median
   // over the perturbed runs: what chaos alone does).

@@ -45,7 +45,7 @@ std::string verdict_row(const SceneStudy& s, const VariantVerdict& v, bool media
   const auto flag = [&](bool b) { return median ? std::string() : std::string(b ? "1" : "0"); };
   return csv_cell(s.name) + "," + csv_cell(v.name) + "," + table_number(v.dt) + "," + table_number(v.dt_factor) + "," +
          table_number(v.kn_factor) + "," + (v.status ? std::to_string(*v.status) : std::string()) + "," +
-         table_number(v.wall_s) + "," + table_number(v.speedup) + "," + table_number(v.largest_seed_error) + "," +
+         table_number(v.cpu_s) + "," + table_number(v.speedup) + "," + table_number(v.largest_seed_error) + "," +
          csv_cell(v.largest_seed_quantity) + "," + table_number(v.largest_perturbation_error) + "," +
          csv_cell(v.largest_perturbation_quantity) + "," + table_number(v.chaos_excess) + "," +
          table_number(s.chaos_bound) + "," + table_number(v.energy_residual) + "," + table_number(v.max_overlap_ratio) +
@@ -87,7 +87,7 @@ std::string scenes_csv(const std::vector<std::string>& comments, const std::vect
 
 std::string frontier_csv(const std::vector<std::string>& comments, const std::vector<SceneStudy>& studies) {
   std::string text = comment_lines(comments);
-  text += "scene,variant,dt_s,dt_factor,kn_factor,exit_status,wall_time_s,speedup,largest_error_seed,"
+  text += "scene,variant,dt_s,dt_factor,kn_factor,exit_status,cpu_time_s,speedup,largest_error_seed,"
           "largest_error_seed_quantity,largest_error_perturbation,largest_error_perturbation_quantity,chaos_excess,"
           "chaos_bound,energy_residual,max_overlap_ratio,within,strictly_within,message\n";
   for (const SceneStudy& s : studies) {

@@ -8,7 +8,7 @@
 //   then per variant V: V_value, V_error_seed (|value - reference| / seed_spread), V_error_perturbation
 //   (/ perturbation_spread); a variant a scene does not have, or a run that did not finish, leaves them empty.
 // frontier.csv, one row per scene and variant (the reference first, the perturbations' median last):
-//   scene, variant, dt_s, dt_factor, kn_factor, exit_status, wall_time_s, speedup, largest_error_seed,
+//   scene, variant, dt_s, dt_factor, kn_factor, exit_status, cpu_time_s, speedup, largest_error_seed,
 //   largest_error_seed_quantity, largest_error_perturbation, largest_error_perturbation_quantity,
 //   chaos_excess, chaos_bound, energy_residual, max_overlap_ratio, within, strictly_within, message.
 #pragma once

@@ -116,7 +116,7 @@ void expect_scenes_csv(const fs::path& dir) {
 // The reference at zero and every variant's numbers.
 void expect_frontier_csv(const fs::path& dir) {
   const Table t = read_table(dir / "frontier.csv");
-  for (const char* c : {"scene", "variant", "dt_s", "dt_factor", "kn_factor", "exit_status", "wall_time_s", "speedup",
+  for (const char* c : {"scene", "variant", "dt_s", "dt_factor", "kn_factor", "exit_status", "cpu_time_s", "speedup",
                         "largest_error_seed", "largest_error_seed_quantity", "largest_error_perturbation",
                         "chaos_excess", "chaos_bound", "energy_residual", "max_overlap_ratio", "within",
                         "strictly_within"}) {
@@ -134,7 +134,7 @@ void expect_frontier_csv(const fs::path& dir) {
     const std::string& v = r[t.column("variant")];
     expect_finite(r[t.column("largest_error_seed")], v + " largest_error_seed");
     expect_finite(r[t.column("largest_error_perturbation")], v + " largest_error_perturbation");
-    expect_finite(r[t.column("wall_time_s")], v + " wall_time_s");
+    expect_finite(r[t.column("cpu_time_s")], v + " cpu_time_s");
     expect_finite(r[t.column("max_overlap_ratio")], v + " max_overlap_ratio");
     if (v != "perturbation_median") {
       EXPECT_EQ(r[t.column("exit_status")], "0") << v;
