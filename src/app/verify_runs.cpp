@@ -7,32 +7,13 @@
 #include "app/sweep_command.h"
 #include "common/format.h"
 #include "io/atomic_file.h"
+#include "io/csv_table.h"
 
 namespace debrisbox {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-// One line of a CSV file split into cells, double-quoted cells unquoted (RFC 4180, as csv_cell writes them).
-std::vector<std::string> split_quoted(const std::string& line) {
-  std::vector<std::string> cells(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-      cells.back() += '"';
-      ++i;
-    } else if (c == '"') {
-      quoted = !quoted;
-    } else if (c == ',' && !quoted) {
-      cells.emplace_back();
-    } else if (c != '\r') {
-      cells.back() += c;
-    }
-  }
-  return cells;
-}
 
 std::size_t column(const std::vector<std::string>& header, const std::string& name, const fs::path& file) {
   for (std::size_t k = 0; k < header.size(); ++k) {
@@ -112,7 +93,7 @@ std::vector<RunRecord> read_sweep_rows(const fs::path& sweep_csv) {
   std::vector<RunRecord> rows;
   for (std::string line; std::getline(in, line);) {
     if (line.empty() || line[0] == '#') continue;
-    const std::vector<std::string> cells = split_quoted(line);
+    const std::vector<std::string> cells = split_csv_line(line);
     if (header.empty()) {
       header = cells;
       run = column(header, "run", sweep_csv);

@@ -38,7 +38,9 @@ CsvTable read_csv_table(const std::filesystem::path& path);
 // naming it when it cannot be read.
 std::vector<std::string> read_csv_columns(const std::filesystem::path& path);
 
-// One CSV line split at its commas; a trailing comma ends with an empty cell.
+// One CSV line split at its commas outside double quotes; a quoted cell is unquoted, a doubled quote in it is
+// one quote (RFC 4180, as app/sweep_table.h's csv_cell writes them). A trailing comma ends with an empty cell;
+// an empty line has no cells.
 std::vector<std::string> split_csv_line(const std::string& line);
 
 }  // namespace debrisbox

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "cli_fixture.h"
+#include "io/csv_table.h"
 
 namespace debrisbox {
 namespace {
@@ -48,25 +49,6 @@ struct SweepCsv {
   }
 };
 
-std::vector<std::string> split_quoted(const std::string& line) {
-  std::vector<std::string> cells(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-      cells.back() += '"';
-      ++i;
-    } else if (c == '"') {
-      quoted = !quoted;
-    } else if (c == ',' && !quoted) {
-      cells.emplace_back();
-    } else {
-      cells.back() += c;
-    }
-  }
-  return cells;
-}
-
 SweepCsv read_sweep_csv(const fs::path& file) {
   SweepCsv csv;
   std::istringstream in(slurp(file));
@@ -74,9 +56,9 @@ SweepCsv read_sweep_csv(const fs::path& file) {
     if (line.rfind("# ", 0) == 0) {
       csv.comments.push_back(line.substr(2));
     } else if (csv.header.empty()) {
-      csv.header = split_quoted(line);
+      csv.header = split_csv_line(line);
     } else {
-      csv.rows.push_back(split_quoted(line));
+      csv.rows.push_back(split_csv_line(line));
       EXPECT_EQ(csv.rows.back().size(), csv.header.size()) << line;
     }
   }

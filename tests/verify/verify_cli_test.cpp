@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "../scenes/cli_fixture.h"
+#include "io/csv_table.h"
 
 namespace debrisbox {
 namespace {
@@ -32,32 +33,13 @@ struct Table {
   }
 };
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> cells(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-      cells.back() += '"';
-      ++i;
-    } else if (c == '"') {
-      quoted = !quoted;
-    } else if (c == ',' && !quoted) {
-      cells.emplace_back();
-    } else {
-      cells.back() += c;
-    }
-  }
-  return cells;
-}
-
 Table read_table(const fs::path& file) {
   Table t;
   std::istringstream in(slurp(file));
   for (std::string line; std::getline(in, line);) {
     if (line.rfind("# ", 0) == 0) t.comments.push_back(line.substr(2));
-    else if (t.header.empty()) t.header = split(line);
-    else t.rows.push_back(split(line));
+    else if (t.header.empty()) t.header = split_csv_line(line);
+    else t.rows.push_back(split_csv_line(line));
   }
   for (const auto& r : t.rows) EXPECT_EQ(r.size(), t.header.size()) << file;
   return t;

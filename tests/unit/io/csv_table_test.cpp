@@ -132,6 +132,9 @@ TEST(CsvLine, SplitsAtCommasKeepingEmptyCells) {
   EXPECT_EQ(split_csv_line("a,,b"), (std::vector<std::string>{"a", "", "b"}));
   EXPECT_EQ(split_csv_line("a,"), (std::vector<std::string>{"a", ""}));
   EXPECT_EQ(split_csv_line(""), std::vector<std::string>{});
+  // Quoted cells as sweep.csv writes them (csv_cell): commas inside quotes, doubled quotes.
+  EXPECT_EQ(split_csv_line(R"(1,"{""seed"":1,""d"":2}",x)"),
+            (std::vector<std::string>{"1", R"({"seed":1,"d":2})", "x"}));
 }
 
 }  // namespace
