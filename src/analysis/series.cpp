@@ -44,17 +44,18 @@ Series::Series(std::filesystem::path file, std::string provenance, Vec2d front_d
 std::string Series::header() {
   return "time_s,kinetic_energy_J_per_m,mean_speed_m_per_s,max_speed_m_per_s,front_m,contacts,"
          "max_overlap_ratio,alive,elastic_energy_J_per_m,gravity_work_J_per_m,normal_damping_J_per_m,"
-         "tangential_damping_J_per_m,friction_J_per_m,drag_J_per_m,global_damping_J_per_m,removed_J_per_m,"
+         "tangential_damping_J_per_m,friction_J_per_m,drag_J_per_m,global_damping_J_per_m,"
+         "rolling_resistance_J_per_m,removed_J_per_m,"
          "energy_residual_J_per_m";
 }
 
 void Series::add(const SeriesRow& r) {
   char buf[512];
   const EnergyLedger& l = r.ledger;
-  std::snprintf(buf, sizeof buf, "%.6f,%.9g,%.9g,%.9g,%.9g,%lld,%.6g,%lld,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g",
+  std::snprintf(buf, sizeof buf, "%.6f,%.9g,%.9g,%.9g,%.9g,%lld,%.6g,%lld,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g",
                 r.time, r.kinetic_energy, r.mean_speed, r.max_speed, r.front, static_cast<long long>(r.contacts),
                 r.max_overlap_ratio, static_cast<long long>(r.alive), r.elastic_energy, l.gravity_work,
-                l.normal_damping, l.tangential_damping, l.friction, l.drag, l.global_damping, l.removed,
+                l.normal_damping, l.tangential_damping, l.friction, l.drag, l.global_damping, l.rolling_resistance, l.removed,
                 r.energy_residual());
   lines_.emplace_back(buf);
   last_ = r;

@@ -37,6 +37,7 @@ constexpr double kMaxSizeRatio = 10.0;
 
 void print_class(const char* name, const InteractionClass& c, double m_small, double m_large, bool wall) {
   std::printf("  %-18s Kn %.4g N/m, Ks %.4g N/m, mu %.4g, ", name, c.kn, c.ks, c.mu);
+  if (c.rolling_resistance > 0.0) std::printf("rolling resistance mu_r %.4g, ", c.rolling_resistance);
   if (c.damping == InteractionClass::Damping::coefficients) {
     std::printf("eta_n %.4g N s/m, eta_s %.4g N s/m (given)\n", c.eta_n, c.eta_s);
     return;

@@ -10,7 +10,7 @@ namespace debrisbox {
 
 namespace {
 constexpr std::string_view kMagic = "debrisbox-checkpoint";
-constexpr std::uint32_t kFormat = 2;
+constexpr std::uint32_t kFormat = 3;
 }  // namespace
 
 const std::string* Checkpoint::observer(std::string_view name) const {
@@ -104,7 +104,8 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& source
   if (!magic_fits || r.str() != kMagic) throw std::runtime_error(source + ": not a debrisbox checkpoint");
   const std::uint32_t format = r.u32();
   if (format != kFormat) {
-    const std::string why = format < kFormat ? " (an older debrisbox's, without the observers' state a resume needs)"
+    // 1: no observer state; 2: an energy ledger without the rolling-resistance term.
+    const std::string why = format < kFormat ? " (an older debrisbox's, without all the state a resume needs)"
                                              : " (a newer debrisbox's)";
     throw std::runtime_error(source + ": checkpoint format " + std::to_string(format) + why + ", this program (" +
                              kVersion + ") reads format " + std::to_string(kFormat) + " only: run the scene again");

@@ -9,6 +9,7 @@
 // -fs * lever, with lever = r - overlap/2 (the contact point is the middle of the overlap).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 namespace debrisbox {
@@ -19,6 +20,7 @@ struct ContactLaw {
   double kn = 0.0;     // N/m
   double ks = 0.0;     // N/m
   double mu = 0.0;     // Coulomb friction coefficient
+  double mu_r = 0.0;   // rolling-resistance coefficient (0: the paper's law, no rolling resistance)
 };
 
 // What one contact carries for its lifetime: its coefficients, set when it begins (dashpots from the
@@ -112,6 +114,25 @@ inline double water_drag_limited(double half_cd_a_rho, double v, double inverse_
   const double f = water_drag(half_cd_a_rho, v);
   if (half_cd_a_rho * std::abs(v) * dt * inverse_mass <= 1.0) return f;
   return -v / (dt * inverse_mass);
+}
+
+// Rolling resistance, an optional term the paper does not have (its reference 7 is a "modified" DEM; this
+// is the common modification): a touching contact resists the relative rotation of its two disks,
+// w_rel = w_i - w_j (a wall: w_i), with a torque of at most mu_r R fn, R = r_i r_j / (r_i + r_j) the pair's
+// rolling radius (a wall: r_i), opposing w_rel (the constant-torque model, "type A" of Ai et al. 2011,
+// Powder Technol. 206: 269). Returns the torque on i; j gets its opposite.
+// A constant torque at w_rel = 0 has no sign, and an explicit step would flip w_rel back and forth around 0
+// (the model's known chatter at rest). So the torque is capped at the one that brings w_rel to 0 within the
+// step, |w_rel| / (dt (1/I_i + 1/I_j)) (`inverse_inertia` = 1/I_i + 1/I_j), and it never does positive work.
+// A disk it holds against another torque tau then creeps at the spin dt tau / I that tau adds between two
+// steps, instead of rocking: first order in dt (2 g sin θ dt on an incline, 1 mm/s at dt = 1e-4 s).
+// Analytic checks (tests/physics/rolling_test.cpp): a disk rolling on a level wall decelerates at
+// (2/3) mu_r g; on an incline it rolls off at (2/3) g (sin θ - mu_r cos θ) and stays put when tan θ < mu_r.
+inline double rolling_resistance_torque(double mu_r, double rolling_radius, double fn, double w_rel,
+                                        double inverse_inertia, double dt) {
+  const double limit = mu_r * rolling_radius * fn;
+  const double stop = std::abs(w_rel) / (dt * inverse_inertia);
+  return -std::copysign(std::min(limit, stop), w_rel);
 }
 
 }  // namespace debrisbox

@@ -117,7 +117,7 @@ std::vector<double> increasing_times(const JsonReader& o, std::string_view key) 
 
 // One interaction class block (particle_particle or particle_wall) of `contact`.
 JsonReader class_object(const JsonReader& contact, std::string_view key) {
-  return contact.object(key, {"kn", "ks", "mu", "eta_n", "eta_s", "restitution"},
+  return contact.object(key, {"kn", "ks", "mu", "eta_n", "eta_s", "restitution", "rolling_resistance"},
                         "an interaction class {\"kn\", \"ks\", \"mu\", and \"eta_n\" + \"eta_s\" or \"restitution\"}");
 }
 constexpr const char* kClassWhat = "an interaction class {\"kn\", \"ks\", \"mu\", ...}";
@@ -127,6 +127,8 @@ InteractionClass read_class(const JsonReader& c) {
   ic.kn = c.number("kn", NumberRule::positive(), "N/m");
   ic.ks = c.number("ks", NumberRule::non_negative(), "N/m");
   ic.mu = c.number("mu", NumberRule::non_negative());
+  // The lever of the resisting torque as a fraction of the rolling radius: above 1 it would reach past the disk.
+  ic.rolling_resistance = c.number_or("rolling_resistance", 0.0, NumberRule::interval(0.0, false, 1.0, false));
   const bool coefficients = c.has("eta_n") || c.has("eta_s");
   const bool restitution = c.has("restitution");
   const std::string choose = std::string("exactly one damping model: either \"eta_n\" and \"eta_s\" (dashpot coefficients, ") +
@@ -147,7 +149,7 @@ InteractionClass read_class(const JsonReader& c) {
 }
 
 json class_json(const InteractionClass& ic) {
-  json j = {{"kn", ic.kn}, {"ks", ic.ks}, {"mu", ic.mu}};
+  json j = {{"kn", ic.kn}, {"ks", ic.ks}, {"mu", ic.mu}, {"rolling_resistance", ic.rolling_resistance}};
   if (ic.damping == InteractionClass::Damping::restitution) {
     j["restitution"] = ic.restitution;
   } else {

@@ -86,6 +86,7 @@ struct InteractionClass {
   double kn = 0.0;    // N/m (per metre of depth)
   double ks = 0.0;    // N/m
   double mu = 0.0;    // Coulomb friction coefficient
+  double rolling_resistance = 0.0;  // mu_r, rolling-resistance coefficient; 0 (absent): the paper's law
   Damping damping = Damping::coefficients;
   double eta_n = 0.0;  // N·s/m, when damping == coefficients
   double eta_s = 0.0;  // N·s/m, when damping == coefficients

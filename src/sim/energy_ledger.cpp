@@ -18,6 +18,7 @@ void each_term(Ledger& l, F&& f) {
   f("friction_J_per_m", l.friction);
   f("drag_J_per_m", l.drag);
   f("global_damping_J_per_m", l.global_damping);
+  f("rolling_resistance_J_per_m", l.rolling_resistance);
   f("removed_J_per_m", l.removed);
 }
 }  // namespace

@@ -43,11 +43,12 @@ struct EnergyLedger {
   double friction = 0.0;
   double drag = 0.0;
   double global_damping = 0.0;
+  double rolling_resistance = 0.0;  // the optional rolling-resistance torque's -M w_rel (0 when the term is off)
   double removed = 0.0;             // kinetic energy carried out by removed disks
   GravityBook book_at_start;        // the mobile disks at the start
   GravityBook book_removed;         // each removed disk when it was removed
 
-  double dissipated() const { return normal_damping + tangential_damping + friction + drag + global_damping; }
+  double dissipated() const { return normal_damping + tangential_damping + friction + drag + global_damping + rolling_resistance; }
   // What the run was given: the start's energy and gravity's work when positive.
   double work_done() const { return start + (gravity_work > 0.0 ? gravity_work : 0.0); }
   // What the ledger does not explain, given the kinetic and elastic energy now.

@@ -12,6 +12,7 @@ InteractionLaw make_law(const InteractionClass& c) {
   l.law.kn = c.kn;
   l.law.ks = c.ks;
   l.law.mu = c.mu;
+  l.law.mu_r = c.rolling_resistance;
   if (c.damping == InteractionClass::Damping::restitution) {
     l.from_restitution = true;
     l.zeta = damping_ratio_from_restitution(c.restitution);

@@ -80,6 +80,7 @@ struct Dissipation {
   double normal = 0.0, tangential = 0.0;  // W/m: the dashpots' powers
   double* friction = nullptr;             // J/m
   double* drag_power = nullptr;           // W/m
+  double* rolling = nullptr;              // J/m
   double half_ks = 0.0;                   // ks / 2 of the loop's interaction class
   double dt = 0.0;
 
@@ -95,6 +96,8 @@ struct Dissipation {
   void slipped(double before, double after, double fs, double vs) {
     *friction += half_ks * (before * before - after * after) - fs * vs * dt;
   }
+  // Rolling resistance's torque on i (j had its opposite) against w_rel = w_i - w_j: -torque w_rel dt >= 0.
+  void rolled(double torque, double w_rel) { *rolling -= torque * w_rel * dt; }
 };
 
 // A contact's history ends (separated, or out of reach). Its tangential spring is not booked: once apart it
@@ -103,33 +106,41 @@ struct Dissipation {
 // every candidate that does not touch (most of them) a test.
 inline void end_history(ContactState& c) { c.shear = 0.0; }
 
+// What a slot puts on its partner j: the normal and tangential force (drag included), and the contact
+// law's own normal force, which alone sets the rolling resistance.
+struct SlotForce {
+  double fn = 0.0, fs = 0.0;
+  double contact_fn = 0.0;
+};
+
 // One law for particle-particle and particle-wall slots (only the geometry differs): the spring, dashpot
 // and Coulomb law while touching, history ended otherwise, plus the water drag, which also acts across the
-// film. Returns the normal and tangential force on the partner j, and adds what it dissipated to `d`.
+// film. Adds what it dissipated to `d`.
 template <bool kWater>
-inline std::pair<double, double> slot_force(const ContactLaw& law, ContactState& c, double overlap, double vn,
-                                            double vs, double dt, InverseMass inv, Dissipation& d) {
-  double fn = 0.0, fs = 0.0;
+inline SlotForce slot_force(const ContactLaw& law, ContactState& c, double overlap, double vn, double vs, double dt,
+                            InverseMass inv, Dissipation& d) {
+  SlotForce out;
   if (overlap > 0.0) {
     const ContactForce f = spring_dashpot_coulomb(law, c, overlap, vn, vs, dt, d);
-    fn = f.fn;
-    fs = f.fs;
+    out.fn = out.contact_fn = f.fn;
+    out.fs = f.fs;
   } else {
     end_history(c);
   }
   if constexpr (kWater) {
     const double dn = water_drag_limited(c.drag, vn, inv.n, dt), ds = water_drag_limited(c.drag, vs, inv.t, dt);
-    fn += dn;
-    fs += ds;
+    out.fn += dn;
+    out.fs += ds;
     *d.drag_power -= dn * vn + ds * vs;
   }
-  return {fn, fs};
+  return out;
 }
 
 inline Dissipation dissipation_for(const ContactLaw& law, double dt, EnergyLedger& ledger, double& drag_power) {
   Dissipation d;
   d.friction = &ledger.friction;
   d.drag_power = &drag_power;
+  d.rolling = &ledger.rolling_resistance;
   d.half_ks = 0.5 * law.ks;
   d.dt = dt;
   return d;
@@ -205,18 +216,24 @@ void Simulation::step() {
   std::fill(fy_.begin(), fy_.end(), 0.0);
   std::fill(torque_.begin(), torque_.end(), 0.0);
   const bool water = terms_.water.has_value();
-  if (water) {
-    pair_forces<true>();
-    any_record_ ? wall_forces<true, true>() : wall_forces<true, false>();
+  // Rolling resistance only in the loops whose class has it: a term a scene does not use costs nothing.
+  if (terms_.particle_particle.law.mu_r > 0.0) {
+    water ? pair_forces<true, true>() : pair_forces<false, true>();
   } else {
-    pair_forces<false>();
-    any_record_ ? wall_forces<false, true>() : wall_forces<false, false>();
+    water ? pair_forces<true, false>() : pair_forces<false, false>();
+  }
+  if (terms_.particle_wall.law.mu_r > 0.0) {
+    water ? (any_record_ ? wall_forces<true, true, true>() : wall_forces<true, false, true>())
+          : (any_record_ ? wall_forces<false, true, true>() : wall_forces<false, false, true>());
+  } else {
+    water ? (any_record_ ? wall_forces<true, true, false>() : wall_forces<true, false, false>())
+          : (any_record_ ? wall_forces<false, true, false>() : wall_forces<false, false, false>());
   }
   terms_.damping ? integrate<true>() : integrate<false>();
   ++steps_;
 }
 
-template <bool kWater>
+template <bool kWater, bool kRolling>
 void Simulation::pair_forces() {
   const double dt = terms_.dt;
   const double reach = reach_;
@@ -264,20 +281,30 @@ void Simulation::pair_forces() {
       inv.n = im[i] + im[j];
       inv.t = inv.n + li * li * ii[i] + lj * lj * ii[j];
     }
-    const auto [fn, fs] = slot_force<kWater>(law, c.contact, overlap, vn, vs, dt, inv, lost);
+    const SlotForce f = slot_force<kWater>(law, c.contact, overlap, vn, vs, dt, inv, lost);
     // Force on j: fn n + fs t, t = (-ny, nx); on i the opposite. Both get torque -fs * lever.
-    const double fxj = fn * nx - fs * ny, fyj = fn * ny + fs * nx;
+    const double fxj = f.fn * nx - f.fs * ny, fyj = f.fn * ny + f.fs * nx;
     fx[j] += fxj;
     fy[j] += fyj;
     fx[i] -= fxj;
     fy[i] -= fyj;
-    tq[i] -= fs * li;
-    tq[j] -= fs * lj;
+    tq[i] -= f.fs * li;
+    tq[j] -= f.fs * lj;
+    if constexpr (kRolling) {
+      if (f.contact_fn > 0.0) {
+        const double w_rel = w[i] - w[j];
+        const double m = rolling_resistance_torque(law.mu_r, r[i] * r[j] / touch, f.contact_fn, w_rel,
+                                                   ii[i] + ii[j], dt);
+        tq[i] += m;
+        tq[j] -= m;
+        lost.rolled(m, w_rel);
+      }
+    }
   }
   book(ledger_, lost, drag_power_);
 }
 
-template <bool kWater, bool kRecord>
+template <bool kWater, bool kRecord, bool kRolling>
 void Simulation::wall_forces() {
   const double dt = terms_.dt;
   const double reach = reach_;
@@ -340,11 +367,19 @@ void Simulation::wall_forces() {
       inv.n = state_.inv_mass[i];
       inv.t = inv.n + li * li * state_.inv_inertia[i];
     }
-    const auto [fn, fs] = slot_force<kWater>(law, c.contact, overlap, vn, vs, dt, inv, lost);
-    const double fxw = fn * nx - fs * ny, fyw = fn * ny + fs * nx;  // force on the wall
+    const SlotForce f = slot_force<kWater>(law, c.contact, overlap, vn, vs, dt, inv, lost);
+    const double fxw = f.fn * nx - f.fs * ny, fyw = f.fn * ny + f.fs * nx;  // force on the wall
     fx_[i] -= fxw;
     fy_[i] -= fyw;
-    torque_[i] -= fs * li;
+    torque_[i] -= f.fs * li;
+    if constexpr (kRolling) {
+      if (f.contact_fn > 0.0) {
+        const double w_rel = state_.omega[i];
+        const double m = rolling_resistance_torque(law.mu_r, ri, f.contact_fn, w_rel, state_.inv_inertia[i], dt);
+        torque_[i] += m;
+        lost.rolled(m, w_rel);
+      }
+    }
     if (kRecord && s.records) {
       seg_fx_[k] += fxw;
       seg_fy_[k] += fyw;

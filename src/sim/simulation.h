@@ -107,9 +107,9 @@ class Simulation {
   const std::vector<double>& segment_moment() const { return seg_moment_; }
 
  private:
-  template <bool kWater>
+  template <bool kWater, bool kRolling>
   void pair_forces();
-  template <bool kWater, bool kRecord>
+  template <bool kWater, bool kRecord, bool kRolling>
   void wall_forces();
   template <bool kDamping>
   void integrate();

@@ -315,10 +315,13 @@ TEST(Checkpoint, OtherFormatsAreRefusedSayingWhich) {
   put_u32(v1, 28, 1);
   const std::string why1 = refusal(v1);
   EXPECT_TRUE(starts_with(why1, "run/x.ckpt: checkpoint format 1 (an older debrisbox's")) << why1;
-  EXPECT_NE(why1.find("reads format 2 only"), std::string::npos) << why1;
-  std::string v3 = bytes;
-  put_u32(v3, 28, 3);
-  EXPECT_TRUE(starts_with(refusal(v3), "run/x.ckpt: checkpoint format 3 (a newer debrisbox's)")) << refusal(v3);
+  EXPECT_NE(why1.find("reads format 3 only"), std::string::npos) << why1;
+  std::string v2 = bytes;  // 0.4.0's: its energy ledger has no rolling-resistance term
+  put_u32(v2, 28, 2);
+  EXPECT_TRUE(starts_with(refusal(v2), "run/x.ckpt: checkpoint format 2 (an older debrisbox's")) << refusal(v2);
+  std::string v4 = bytes;
+  put_u32(v4, 28, 4);
+  EXPECT_TRUE(starts_with(refusal(v4), "run/x.ckpt: checkpoint format 4 (a newer debrisbox's)")) << refusal(v4);
 }
 
 TEST(Checkpoint, TrailingBytesAreRefused) {

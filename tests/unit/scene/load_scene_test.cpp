@@ -327,7 +327,7 @@ TEST(SceneErrors, UnknownKeySuggestsNearestKey) {
     "time": {"dt": 1e-4, "end": 1}})");
   EXPECT_EQ(e.file(), "bad.json");
   EXPECT_EQ(e.json_path(), "/contact/particle_particle/kn_");
-  EXPECT_EQ(e.expected(), "one of the keys: eta_n, eta_s, kn, ks, mu, restitution");
+  EXPECT_EQ(e.expected(), "one of the keys: eta_n, eta_s, kn, ks, mu, restitution, rolling_resistance");
   EXPECT_EQ(e.found(), R"(unknown key "kn_" (did you mean "kn"?))");
   EXPECT_CONTAINS(std::string(e.what()), "bad.json: /contact/particle_particle/kn_: expected one of");
 }
