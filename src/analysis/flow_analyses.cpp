@@ -29,7 +29,8 @@ FlowAnalyses::FlowAnalyses(const Scene& scene, ParticleState reference, std::fil
       density_(scene.density),
       dir_(std::move(dir)),
       head_("# " + provenance + "\n"),
-      reference_(std::move(reference)) {
+      reference_(std::move(reference)),
+      overturn_(settings_.head_count) {
   mean_csv_ = "time_s,mean_speed_m_per_s,mean_flow_velocity_m_per_s";
   if (settings_.plain_start) mean_csv_ += ",head_sample_count,head_sample_mean_velocity_m_per_s";
   mean_csv_ += "\n";
@@ -101,6 +102,8 @@ void FlowAnalyses::on_row(const Simulation& sim) {
     ++roughness_rows_;
   }
 
+  overturn_.record(t, s, bed_, d);
+
   while (due(settings_.profile_times, next_profile_, t)) {
     record_profile(sim, settings_.plain_start ? &head : nullptr);
     ++next_profile_;
@@ -158,6 +161,7 @@ void FlowAnalyses::record_field(const Simulation& sim) {
 void FlowAnalyses::write_files(const Simulation& sim, Stage stage) {
   write_file_atomically(dir_ / "mean_velocity.csv", head_ + mean_csv_);
   write_file_atomically(dir_ / "flow_metrics.csv", head_ + metrics_csv_);
+  write_file_atomically(dir_ / "head_overturn.csv", head_ + overturn_.csv());
   if (!settings_.profile_times.empty()) {
     write_file_atomically(dir_ / "velocity_profiles.csv", head_ + profiles_csv_);
     write_file_atomically(dir_ / "profile_fits.csv", head_ + fits_csv_);
@@ -207,6 +211,7 @@ void FlowAnalyses::summarise(const Simulation& sim, nlohmann::json& summary, nlo
                       {"final", {{"slope_m_per_rank", after.slope}, {"intercept_m", after.intercept},
                                  {"mean_radius_m", after.mean_radius}}}};
   a["profiles"] = profiles_;
+  a["head_overturn"] = overturn_.summary();
   if (!deposit_.is_null()) {
     a["deposit"] = deposit_;
   } else if (settings_.plain_start) {
@@ -258,6 +263,7 @@ void FlowAnalyses::save(BinaryWriter& out) const {
   for (double v : {roughness_sum_, deviation_sum_, max_height_, last_mean_velocity_}) out.f64(v);
   out.u64(static_cast<std::uint64_t>(roughness_rows_));
   out.u64(static_cast<std::uint64_t>(max_isolated_));
+  overturn_.save(out);
 }
 
 void FlowAnalyses::restore(BinaryReader& in) {
@@ -277,6 +283,7 @@ void FlowAnalyses::restore(BinaryReader& in) {
   for (double* v : {&roughness_sum_, &deviation_sum_, &max_height_, &last_mean_velocity_}) *v = in.f64();
   roughness_rows_ = static_cast<std::int64_t>(in.u64());
   max_isolated_ = static_cast<std::int64_t>(in.u64());
+  overturn_.restore(in);
 }
 
 }  // namespace debrisbox

@@ -1,9 +1,9 @@
 // The paper's analyses as one observer, driven by a scene's `analysis` block: mean velocity (Figs 12,
 // 24), scattering and velocity-field roughness (conclusions 3 and 4), velocity profiles with Takahashi's
 // fit (Figs 5, 6, 22, 23), per-particle velocity fields (Figs 7-11, 20, 21, 25), the deposit (Fig. 25),
-// and boulder concentration (Figs 26-31). (The design estimate beside a wall probe, Fig. 17, is the wall
-// probe's: analysis/wall_load_estimate.h.) It reads the state at output times and writes CSVs; headline
-// numbers go into summary.json.
+// boulder concentration (Figs 26-31), and the head's overturning (conclusion 5). (The design estimate
+// beside a wall probe, Fig. 17, is the wall probe's: analysis/wall_load_estimate.h.) It reads the state
+// at output times and writes CSVs; headline numbers go into summary.json.
 #pragma once
 
 #include <filesystem>
@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "analysis/bed_geometry.h"
+#include "analysis/head_overturn_series.h"
 #include "analysis/observer.h"
 #include "analysis/velocity_profile.h"
 #include "scene/scene.h"
@@ -61,6 +62,7 @@ class FlowAnalyses : public Observer {
   double max_height_ = 0.0;
   nlohmann::json deposit_;  // null until measured
   double last_mean_velocity_ = 0.0;
+  HeadOverturnSeries overturn_;
 };
 
 }  // namespace debrisbox

@@ -367,6 +367,54 @@ std::optional<GnuplotFigure> head_radii_figure(const RunFolder& run) {
   return GnuplotFigure{"head_radii", b};
 }
 
+// ---------------------------------------------------------------------------------------------
+// Conclusion (5): the head's overturning
+
+// The counts panel's title: the turnover's two indices from the summary, when it has them.
+std::string overturn_counts_title(const RunFolder& run) {
+  const double c = number_at(run.summary, {"analysis", "head_overturn", "caterpillar_index"});
+  const double through = number_at(run.summary, {"analysis", "head_overturn", "through_index"});
+  if (!std::isfinite(c) || !std::isfinite(through)) return "unset title\n";
+  return "C = " + number(c) + "; C_through = " + number(through) +
+         "  # summary.json analysis.head_overturn.caterpillar_index, .through_index\n"
+         "set title sprintf('caterpillar index C = %.2f, through the head C_through = %.2f "
+         "(1 caterpillar, 0 mixing, -1 backward)', C, C_through)\n";
+}
+
+std::optional<GnuplotFigure> head_overturn_figure(const RunFolder& run, int height) {
+  const std::optional<CsvTable> t = read_if_present(run.dir / "head_overturn.csv");
+  if (!t || !any_value(*t, "forward_rotation", "head_count")) return std::nullopt;
+  for (const char* c : {"time_s", "laid_down", "lifted", "through_down", "through_up"}) t->index(c);
+  std::string b;
+  b += "# Conclusion (5): how the head of the flow (its front-most particles, thrown grains left out)\n";
+  b += "# overturns, from head_overturn.csv. Top: its angular momentum about its centroid, normalised and\n";
+  b += "# signed so that +1 is a head rolling forward rigidly (a caterpillar's sense), -1 backward. Bottom:\n";
+  b += "# grains laid down (top -> bed layer) and lifted (bed layer -> top) in the head since the start, and\n";
+  b += "# the stays in the head that ended so (in at the top, out from the bed layer, and the reverse).\n";
+  b += "data = " + quote("../head_overturn.csv") + "\n";
+  b += "set multiplot layout 2,1\n";
+  b += "set lmargin 10\n";
+  b += "set title " + quote("Conclusion (5) - overturning of the head (" + run.scene + ")") + "\n";
+  b += "set xlabel 'time t (s)'\n";
+  b += "set ylabel 'forward rotation of the head'\n";
+  b += "set yrange [-1:1]\n";
+  b += "set xzeroaxis lt -1 lw 1\n";
+  b += "plot data using 'time_s':(column('head_count') > 1 ? column('forward_rotation') : NaN) with lines lw 1 "
+       "lc rgb '#0044aa' notitle\n";
+  b += overturn_counts_title(run);
+  b += "set ylabel 'grains in the head, since the start'\n";
+  b += "set yrange [0:*]\n";
+  b += top_left_key(4, height / 2);  // the lower of two panels
+  b += "plot data using 'time_s':'laid_down' with lines lw 2 lc rgb '#0044aa' title 'laid down', \\\n"
+       "     data using 'time_s':'lifted' with lines lw 2 lc rgb '#cc3311' title 'lifted', \\\n"
+       "     data using 'time_s':'through_down' with lines dt 2 lw 2 lc rgb '#0044aa' "
+       "title 'stays ended: in at the top, out from the bed layer', \\\n"
+       "     data using 'time_s':'through_up' with lines dt 2 lw 2 lc rgb '#cc3311' "
+       "title 'stays ended: in from the bed layer, out at the top'\n";
+  b += "unset multiplot\n";
+  return GnuplotFigure{"head_overturn", b};
+}
+
 }  // namespace
 
 std::vector<PlotResult> plot_run(const std::string& run_dir, int width, int height) {
@@ -383,6 +431,7 @@ std::vector<PlotResult> plot_run(const std::string& run_dir, int width, int heig
   for (GnuplotFigure& f : wall_figures(run, height)) figures.push_back(std::move(f));
   add(passes_figure(run));
   add(head_radii_figure(run));
+  add(head_overturn_figure(run, height));
   if (figures.empty()) return {};
   return render_gnuplot_all(run.dir / "plots", figures, width, height);
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -138,6 +139,44 @@ TEST_F(PaperScenes, Conclusion4DebrisFlowVelocityFieldIsSmoother) {
   const double dry = summary("dry_avalanche")["analysis"]["velocity_deviation_rms_mean_m_per_s"];
   const double wet = summary("debris_flow")["analysis"]["velocity_deviation_rms_mean_m_per_s"];
   EXPECT_LT(wet, 0.8 * dry);
+}
+
+// Conclusion (5): "an entraining phenomenon similar to a caterpillar was recognized at the head portion of
+// the flow" (the paper sees it at the deposition's head, Fig. 19, and says rock avalanches show it too).
+// Measures (analysis/head_overturn.h), over the front-most 100 particles of the mass: the head's rotation
+// about its centroid (+1 rolling forward rigidly, 0 none), and its turnover, grains laid down from its top
+// to the bed layer against grains lifted the other way (C: 1 caterpillar, 0 mixing, -1 backward), also
+// counted over the stays in the head that have ended (C_through, free of the head's change of shape).
+//
+// The runs do NOT show the caterpillar, so this test asserts that the measures are computed and
+// consistent, not the conclusion. Chosen before the runs were looked at: a forward mean rotation (> 0),
+// and laid - lifted above 2 sqrt(laid + lifted), twice the spread that a head which only mixes its grains
+// (each event +1 or -1 with even odds) would give. What the runs give (README, "The paper's conclusions as
+// checks"; the same over five seeds): the mean rotation is about 0 and slightly backward on every run
+// (-0.02 debris flow, -0.05 deposition); the debris flow lifts more than it lays down (C = -0.18, C_through
+// = -0.46: grains landing at the front and thrown up again); the deposition lays down more (C = +0.23,
+// 3.5 spreads), but all of that is in grains still in the head at the end, laid down as it flattens out on
+// the plain: the stays that ended balance (C_through = 0.00, 30 against 30), so no track is laid.
+TEST_F(PaperScenes, Conclusion5HeadOverturnIsMeasuredOnTheSlopeAndThePlain) {
+  const std::map<std::string, std::size_t> rows = {{"debris_flow", 401}, {"dry_avalanche", 401}, {"deposition", 231}};
+  for (const auto& [run, output_rows] : rows) {
+    EXPECT_EQ(column(run + "/head_overturn.csv", "forward_rotation").size(), output_rows) << run;
+    const auto h = summary(run)["analysis"]["head_overturn"];
+    EXPECT_EQ(h["head_count"], 100) << run;
+    EXPECT_GT(h["moving_rows"].get<int>(), 0) << run;
+    const double rotation = h["forward_rotation_mean"];
+    EXPECT_TRUE(std::isfinite(rotation) && std::abs(rotation) <= 1.0) << run << ": " << rotation;
+    EXPECT_TRUE(std::isfinite(h["shear_rate_mean_per_s"].get<double>())) << run;
+    // The head's grains do change layer, and each index is its counts' balance.
+    const auto laid = h["laid_down"].get<std::int64_t>(), lifted = h["lifted"].get<std::int64_t>();
+    const auto down = h["through_down"].get<std::int64_t>(), up = h["through_up"].get<std::int64_t>();
+    ASSERT_GT(laid + lifted, 0) << run;
+    ASSERT_GT(down + up, 0) << run;
+    EXPECT_DOUBLE_EQ(h["caterpillar_index"].get<double>(), static_cast<double>(laid - lifted) / (laid + lifted));
+    EXPECT_DOUBLE_EQ(h["through_index"].get<double>(), static_cast<double>(down - up) / (down + up));
+    // What the stays still going at the end add is at most one event per particle in the head.
+    EXPECT_LE(std::abs((laid - lifted) - (down - up)), 100) << run;
+  }
 }
 
 // Conclusion (6): on impact, particles run up the wall and fall back.

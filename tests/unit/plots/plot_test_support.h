@@ -107,6 +107,15 @@ inline void write_slope_run(const fs::path& dir, const std::string& scene, doubl
   }
   write(dir / "head_radii.csv", hr);
 
+  // The head turns forward, then backward; it lays down a grain every row and lifts one every other row.
+  std::string ho = head + "time_s,head_count,head_velocity_m_per_s,forward_rotation,shear_rate_per_s,laid_down,"
+                          "lifted,through_down,through_up\n";
+  for (int k = 0; k <= 60; ++k) {
+    ho += fmt("%.6f,100,%.6g,%.6g,0.5,", 0.1 * k, speed, k < 30 ? 0.4 : -0.2) + std::to_string(k) + "," +
+          std::to_string(k / 2) + "," + std::to_string(k / 4) + "," + std::to_string(k / 8) + "\n";
+  }
+  write(dir / "head_overturn.csv", ho);
+
   const std::string wall_head = provenance(scene).substr(0, provenance(scene).size() - 1) + ", wall dam\n";
   std::string totals = wall_head +
                        "time_s,normal_force_mean_N_per_m,normal_force_peak_N_per_m,moment_mean_Nm_per_m,"
@@ -133,6 +142,7 @@ inline void write_slope_run(const fs::path& dir, const std::string& scene, doubl
           "   \"final\": {\"intercept_m\": " +
               fmt("%.6g", 0.45 + 0.01 * speed) +
               ", \"mean_radius_m\": 0.4, \"slope_m_per_rank\": -0.009}},\n"
+              " \"head_overturn\": {\"caterpillar_index\": 0.3333333333, \"through_index\": 0.3333333333},\n"
               " \"wall_design_estimates\": {\"dam\": {\"alpha\": 1.0, \"design_force_N_per_m\": 3500000.0,\n"
               "   \"formula\": \"F = alpha rho v^2 h per unit width\"}}},\n"
               " \"scene\": {\"file\": \"scenes/" +
@@ -239,6 +249,7 @@ class PlotFolderTest : public ::testing::Test {
 };
 
 inline const std::set<std::string> kSlopeFigures = {"mean_velocity", "velocity_profiles", "wall_force_dam",
-                                             "wall_moment_dam", "wall_runup_dam", "passes", "head_radii"};
+                                             "wall_moment_dam", "wall_runup_dam", "passes", "head_radii",
+                                             "head_overturn"};
 
 }  // namespace debrisbox::plot_test

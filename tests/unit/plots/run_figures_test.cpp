@@ -103,6 +103,15 @@ TEST_F(RunFiguresTest, FiguresNameTheirFigureNumberSceneUnitsAndFittedValues) {
   EXPECT_TRUE(contains(hr, "a_initial = 0.2873; b_initial = 0.0007"));
   EXPECT_TRUE(contains(hr, "a_final = 0.5; b_final = -0.009"));
   EXPECT_TRUE(contains(hr, "n_head = 20"));
+
+  const std::string ho = script_of(plots, "head_overturn");
+  EXPECT_TRUE(contains(ho, "Conclusion (5)") && contains(ho, "(synth_wet)"));
+  EXPECT_TRUE(contains(ho, "'../head_overturn.csv'"));
+  EXPECT_TRUE(contains(ho, "C = 0.3333333333; C_through = 0.3333333333"));
+  for (const char* c : {"'forward_rotation'", "'laid_down'", "'lifted'", "'through_down'", "'through_up'"}) {
+    EXPECT_TRUE(contains(ho, c)) << c;
+  }
+  EXPECT_TRUE(contains(ho, "set multiplot layout 2,1") && contains(ho, "unset multiplot"));
 }
 
 TEST_F(RunFiguresTest, DepositionAddsTheHeadSampleVelocityAsFig24) {
