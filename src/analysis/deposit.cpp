@@ -1,6 +1,7 @@
 #include "analysis/deposit.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -8,24 +9,50 @@
 
 namespace debrisbox {
 
-Deposit measure_deposit(const ParticleState& state, const Bed& bed, Vec2d d) {
-  return measure_deposit(state, bed, d, isolated_mask(state, bed));
+Deposit measure_deposit(const ParticleState& state, const Bed& bed, Vec2d d, std::optional<double> plain_start) {
+  return measure_deposit(state, bed, d, isolated_mask(state, bed), plain_start);
 }
 
-Deposit measure_deposit(const ParticleState& state, const Bed& bed, Vec2d d,
-                        const std::vector<std::uint8_t>& exclude) {
+namespace {
+
+// The extent between the centres at which 2.5 % and 97.5 % of the area (weights r^2) lies behind, of the
+// pairs (s, r^2) sorted here.
+double central_extent(std::vector<std::pair<double, double>>& s_area) {
+  std::sort(s_area.begin(), s_area.end());
+  double total = 0.0;
+  for (const auto& [s, a] : s_area) total += a;
+  double seen = 0.0, lo = NAN, hi = NAN;
+  for (const auto& [s, a] : s_area) {
+    seen += a;
+    if (std::isnan(lo) && seen >= 0.025 * total) lo = s;
+    if (std::isnan(hi) && seen >= 0.975 * total) hi = s;
+  }
+  return hi - lo;
+}
+
+}  // namespace
+
+Deposit measure_deposit(const ParticleState& state, const Bed& bed, Vec2d d, const std::vector<std::uint8_t>& exclude,
+                        std::optional<double> plain_start) {
   if (exclude.size() != state.size()) {
     throw std::invalid_argument("measure_deposit: the exclusion mask does not match the state");
   }
   Deposit out;
   double s_min = std::numeric_limits<double>::infinity();
   double s_max = -std::numeric_limits<double>::infinity();
+  std::vector<std::pair<double, double>> s_area;
   for (std::size_t i = 0; i < state.size(); ++i) {
-    if (!state.mobile(i) || exclude[i]) continue;
-    const double r = state.radius[i];
+    if (!state.mobile(i)) continue;
     const double s = state.x[i] * d.x + state.y[i] * d.y;
+    if (plain_start && s < *plain_start) {
+      ++out.behind;
+      continue;
+    }
+    if (exclude[i]) continue;
+    const double r = state.radius[i];
     s_min = std::min(s_min, s - r);
     s_max = std::max(s_max, s + r);
+    s_area.emplace_back(s, r * r);
     out.max_thickness = std::max(out.max_thickness, bed.height({state.x[i], state.y[i]}) + r);
     ++out.count;
   }
@@ -33,6 +60,7 @@ Deposit measure_deposit(const ParticleState& state, const Bed& bed, Vec2d d,
   out.s_min = s_min;
   out.s_max = s_max;
   out.length = s_max - s_min;
+  out.central_length = central_extent(s_area);
   return out;
 }
 

@@ -51,8 +51,10 @@ namespace {
 nlohmann::json deposit_json(const Deposit& dep, double time, bool settled) {
   return {{"time", time},
           {"length_m", dep.length},
+          {"central_length_m", dep.central_length},
           {"max_thickness_m", dep.max_thickness},
           {"count", dep.count},
+          {"behind_plain", dep.behind},
           {"settled", settled},
           {"paper_length_m", kPaperDepositLength},
           {"paper_max_thickness_m", kPaperDepositThickness}};
@@ -113,7 +115,7 @@ void FlowAnalyses::on_row(const Simulation& sim) {
     ++next_field_;
   }
   if (deposit_.is_null() && t > sim.time_origin() + 0.5 && std::abs(deposit_velocity) < settings_.deposit_velocity) {
-    deposit_ = deposit_json(measure_deposit(s, bed_, d), t, true);
+    deposit_ = deposit_json(measure_deposit(s, bed_, d, settings_.plain_start), t, true);
   }
 }
 
@@ -215,7 +217,7 @@ void FlowAnalyses::summarise(const Simulation& sim, nlohmann::json& summary, nlo
   if (!deposit_.is_null()) {
     a["deposit"] = deposit_;
   } else if (settings_.plain_start) {
-    a["deposit"] = deposit_json(measure_deposit(sim.state(), bed_, d), sim.time(), false);
+    a["deposit"] = deposit_json(measure_deposit(sim.state(), bed_, d, settings_.plain_start), sim.time(), false);
   }
 }
 

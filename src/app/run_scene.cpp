@@ -272,9 +272,11 @@ void print_result(const RunRequest& req, const Simulation& sim, const RunResult&
   }
   if (summary.contains("analysis") && summary["analysis"].contains("deposit")) {
     const nlohmann::json& d = summary["analysis"]["deposit"];
-    std::printf("deposit at t = %s s: length %.1f m, max thickness %.1f m (paper at 18 s: %.1f m, %.1f m)%s\n",
-                format_double(d["time"].get<double>()).c_str(), d["length_m"].get<double>(), d["max_thickness_m"].get<double>(),
-                d["paper_length_m"].get<double>(), d["paper_max_thickness_m"].get<double>(),
+    std::printf("deposit at t = %s s: length %.1f m (middle 95 %%: %.1f m), max thickness %.1f m, %d disks, %d still "
+                "behind the plain (paper at 18 s: %.1f m, %.1f m)%s\n",
+                format_double(d["time"].get<double>()).c_str(), d["length_m"].get<double>(),
+                d["central_length_m"].get<double>(), d["max_thickness_m"].get<double>(), d["count"].get<int>(),
+                d["behind_plain"].get<int>(), d["paper_length_m"].get<double>(), d["paper_max_thickness_m"].get<double>(),
                 d["settled"].get<bool>() ? "" : "; the head is still moving");
   }
   const nlohmann::json walls = summary.contains("walls") ? summary.at("walls") : nlohmann::json::object();

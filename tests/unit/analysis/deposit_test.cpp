@@ -29,5 +29,30 @@ TEST(Deposit, RectangularBlockIgnoringScatteredGrains) {
   EXPECT_EQ(measure_deposit(ParticleState{}, plain(), {1, 0}).count, 0);
 }
 
+// With a plain beginning at s = 10, only the half of the block on it is the deposit; the other half is
+// counted as behind. Equal disks in 10 columns: the middle 95 % of the area lies between the centres of the
+// columns holding its 2.5 % and 97.5 % points, the first (10.5) and the last (19.5).
+TEST(Deposit, OnlyTheMassOnThePlainIsTheDeposit) {
+  const ParticleState s = block();
+  const Deposit dep = measure_deposit(s, plain(), {1, 0}, 10.0);
+  EXPECT_EQ(dep.count, 50);
+  EXPECT_EQ(dep.behind, 50);
+  EXPECT_NEAR(dep.s_min, 10.0, 1e-12);
+  EXPECT_NEAR(dep.length, 10.0, 1e-12);
+  EXPECT_NEAR(dep.central_length, 9.0, 1e-12);
+  EXPECT_EQ(measure_deposit(s, plain(), {1, 0}).behind, 0);
+}
+
+// A few grains rolling ahead stretch the full extent but not the central one: 100 disks in a 20 m block
+// and a pair of touching grains 40 m ahead (not isolated: each touches the other).
+TEST(Deposit, CentralLengthIgnoresAFewGrainsAhead) {
+  ParticleState s = block();
+  for (int k = 0; k < 2; ++k) add(s, 60.5 + k, 0.5, 0.5);
+  const Deposit dep = measure_deposit(s, plain(), {1, 0});
+  EXPECT_EQ(dep.count, 102);
+  EXPECT_NEAR(dep.length, 62.0, 1e-12);
+  EXPECT_NEAR(dep.central_length, 19.0, 1e-12);  // centres 0.5 .. 19.5: the pair is under 2.5 % of the area
+}
+
 }  // namespace
 }  // namespace debrisbox
