@@ -12,9 +12,10 @@ option(DEBRISBOX_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(DEBRISBOX_TESTS "Build the test suite" ON)
 
 # Every dependency comes from Debian 12 packages (see README), and each target links exactly what its code
-# includes. (Eigen, in the set-up's package list for the least-squares fits to come, is not used by any code
-# yet, so no target finds or links it.)
+# includes. Eigen (header-only) is included by one file, src/common/least_squares.cpp, the least-squares
+# engine; its header does not expose Eigen, so only debrisbox_core links it, privately.
 find_package(box2d 2.4 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CLI11 2.1 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -56,6 +57,7 @@ add_library(debrisbox_core STATIC ${DEBRISBOX_CORE_SOURCES})
 target_include_directories(debrisbox_core PUBLIC src ${CMAKE_BINARY_DIR}/generated)
 target_compile_options(debrisbox_core PRIVATE ${DEBRISBOX_WARNINGS})
 target_link_libraries(debrisbox_core PUBLIC debrisbox_files box2d::box2d nlohmann_json::nlohmann_json)
+target_link_libraries(debrisbox_core PRIVATE Eigen3::Eigen)
 
 file(GLOB DEBRISBOX_RENDER_SOURCES CONFIGURE_DEPENDS render/*.cpp)
 add_library(debrisbox_render STATIC ${DEBRISBOX_RENDER_SOURCES})

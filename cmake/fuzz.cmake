@@ -51,6 +51,8 @@ target_include_directories(debrisbox_fuzz_readers PUBLIC ${CMAKE_SOURCE_DIR}/src
 target_compile_options(debrisbox_fuzz_readers PRIVATE ${DEBRISBOX_WARNINGS})
 target_link_libraries(debrisbox_fuzz_readers PUBLIC debrisbox_files box2d::box2d
                       nlohmann_json::nlohmann_json)
+# common/least_squares.cpp, globbed in with common/, includes Eigen (header-only).
+target_link_libraries(debrisbox_fuzz_readers PRIVATE Eigen3::Eigen)
 
 add_custom_target(fuzz)
 foreach(harness fuzz_scene_loader fuzz_checkpoint fuzz_snapshots)

@@ -35,9 +35,10 @@ FlowAnalyses::FlowAnalyses(const Scene& scene, ParticleState reference, std::fil
   mean_csv_ += "\n";
   metrics_csv_ = "time_s,isolated,isolated_fraction,max_height_above_bed_m,velocity_roughness,"
                  "velocity_deviation_rms_m_per_s\n";
-  profiles_csv_ = "time_s,s_center_m,layer,z_mid_m,u_mean_m_per_s,count,u_takahashi_m_per_s\n";
+  profiles_csv_ = "time_s,s_center_m,layer,z_mid_m,u_mean_m_per_s,count,u_std_m_per_s,fitted,u_takahashi_m_per_s\n";
   fits_csv_ = "time_s,s_center_m,depth_m,count,surface_velocity_m_per_s,mean_velocity_m_per_s,mean_to_surface,"
-              "takahashi_residual,solid_fraction\n";
+              "takahashi_residual,solid_fraction,takahashi_depth_m,r_squared,fitted_layers,min_layer_count,flyers,"
+              "max_top_m\n";
 }
 
 bool FlowAnalyses::due(const std::vector<double>& times, std::size_t next, double t) const {
@@ -114,6 +115,18 @@ void FlowAnalyses::on_row(const Simulation& sim) {
   }
 }
 
+namespace {
+
+// A number for a CSV cell: empty when not a number (no fit, no spread), which CsvTable reads back as NaN.
+std::string csv_number(double v, const char* printf_format) {
+  return std::isfinite(v) ? format_double(v, printf_format) : std::string();
+}
+
+// The same for the summary: null.
+nlohmann::json json_number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+}  // namespace
+
 void FlowAnalyses::record_profile(const Simulation& sim, const std::vector<int>* head) {
   const ParticleState& s = sim.state();
   const Vec2d d = settings_.flow_direction;
@@ -125,21 +138,29 @@ void FlowAnalyses::record_profile(const Simulation& sim, const std::vector<int>*
   } else {
     center = flow_centroid_s(s, d, nullptr);
   }
-  VelocityProfile p = velocity_profile(s, bed_, d, center, settings_.profile_half_width, settings_.profile_layers);
+  VelocityProfile p = velocity_profile(s, bed_, d, center, settings_.profile_half_width, settings_.profile_layers,
+                                       settings_.profile_min_layer_count);
   p.time = sim.time();
-  char line[256];
+  const TakahashiFit& fit = p.fit;
+  char line[320];
   for (std::size_t k = 0; k < p.layers.size(); ++k) {
     const Layer& l = p.layers[k];
-    const double fit = p.depth > 0 ? p.surface_velocity * takahashi_shape(l.z_mid / p.depth) : 0.0;
-    std::snprintf(line, sizeof line, "%.6f,%.6g,%zu,%.6g,%.9g,%d,%.9g\n", p.time, center, k, l.z_mid, l.u_mean,
-                  l.count, fit);
+    const double u_fit = fit.surface_velocity * takahashi_shape(l.z_mid / fit.depth);  // NaN without a fit
+    std::snprintf(line, sizeof line, "%.6f,%.6g,%zu,%.6g,%.9g,%d,%s,%d,%s\n", p.time, center, k, l.z_mid, l.u_mean,
+                  l.count, csv_number(l.u_std, "%.6g").c_str(), l.fitted ? 1 : 0, csv_number(u_fit, "%.9g").c_str());
     profiles_csv_ += line;
   }
-  std::snprintf(line, sizeof line, "%.6f,%.6g,%.6g,%d,%.9g,%.9g,%.6g,%.6g,%.6g\n", p.time, center, p.depth, p.count,
-                p.surface_velocity, p.mean_velocity, p.mean_to_surface, p.takahashi_residual, p.solid_fraction);
+  std::snprintf(line, sizeof line, "%.6f,%.6g,%.6g,%d,%s,%.9g,%s,%s,%.6g,%s,%s,%d,%d,%d,%.6g\n", p.time, center,
+                p.depth, p.count, csv_number(fit.surface_velocity, "%.9g").c_str(), p.mean_velocity,
+                csv_number(p.mean_to_surface, "%.6g").c_str(), csv_number(fit.residual, "%.6g").c_str(),
+                p.solid_fraction, csv_number(fit.depth, "%.6g").c_str(), csv_number(fit.r_squared, "%.6g").c_str(),
+                p.fitted_layers, p.min_layer_count, p.flyers, p.max_top);
   fits_csv_ += line;
-  profiles_.push_back({{"time", p.time}, {"depth_m", p.depth}, {"surface_velocity_m_per_s", p.surface_velocity},
-                       {"mean_to_surface", p.mean_to_surface}, {"takahashi_residual", p.takahashi_residual}});
+  profiles_.push_back({{"time", p.time}, {"depth_m", p.depth}, {"surface_velocity_m_per_s", json_number(fit.surface_velocity)},
+                       {"takahashi_depth_m", json_number(fit.depth)}, {"r_squared", json_number(fit.r_squared)},
+                       {"mean_to_surface", json_number(p.mean_to_surface)}, {"takahashi_residual", json_number(fit.residual)},
+                       {"fitted_layers", p.fitted_layers}, {"min_layer_count", p.min_layer_count},
+                       {"count", p.count}, {"flyers", p.flyers}});
 }
 
 void FlowAnalyses::record_field(const Simulation& sim) {

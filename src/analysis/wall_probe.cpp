@@ -163,7 +163,8 @@ void WallProbe::summarise(const Simulation&, nlohmann::json& out, nlohmann::json
                           {"max_falling_speed_m_per_s", w.max_falling_speed},
                           {"ran_up_and_fell_back", w.ran_up_and_fell_back}};
   if (estimate_ && !estimate_->estimate().is_null()) {
-    out["analysis"]["wall_design_estimates"][name_] = estimate_->estimate();
+    out["analysis"]["wall_design_estimates"][name_] =
+        estimate_->with_measured(w.peak_normal_force, w.mean_normal_force_after_impact);
   }
 }
 

@@ -255,6 +255,25 @@ nlohmann::json summary_json(const RunRequest& req, const Simulation& sim, const 
   return summary;
 }
 
+// The wall's design estimate (analysis/wall_load_estimate.h) with the measured forces as ratios to it.
+void print_design_estimate(const nlohmann::json& summary, const std::string& wall) {
+  const nlohmann::json* e = nullptr;
+  if (summary.contains("analysis") && summary["analysis"].contains("wall_design_estimates") &&
+      summary["analysis"]["wall_design_estimates"].contains(wall)) {
+    e = &summary["analysis"]["wall_design_estimates"][wall];
+  }
+  if (e == nullptr || e->is_null()) return;
+  const auto ratio = [&](const char* key) {
+    return e->contains(key) && (*e)[key].is_number() ? format_double((*e)[key].get<double>(), "%.3g") : std::string("-");
+  };
+  std::printf("wall %s: design estimate F = alpha rho v^2 h = %.3g N/m at t = %s s from the dense core 15 m upstream "
+              "(v = %.3g m/s, h = %.3g m, rho = %.4g kg/m^3, c = %.3g); peak / F = %s, mean after impact / F = %s\n",
+              wall.c_str(), (*e)["design_force_N_per_m"].get<double>(), format_double((*e)["time"].get<double>()).c_str(),
+              (*e)["upstream_velocity_m_per_s"].get<double>(), (*e)["upstream_depth_m"].get<double>(),
+              (*e)["bulk_density_kg_per_m3"].get<double>(), (*e)["solid_fraction"].get<double>(),
+              ratio("peak_to_design").c_str(), ratio("mean_after_impact_to_design").c_str());
+}
+
 void print_result(const RunRequest& req, const Simulation& sim, const RunResult& result, const nlohmann::json& summary) {
   const double wall = result.wall_seconds;
   const double simulated = static_cast<double>(result.steps) * sim.terms().dt;
@@ -285,6 +304,7 @@ void print_result(const RunRequest& req, const Simulation& sim, const RunResult&
                 it.key().c_str(), format_double(w["impact_time"].get<double>()).c_str(), w["peak_normal_force_N_per_m"].get<double>(),
                 w["mean_normal_force_after_impact_N_per_m"].get<double>(), w["peak_moment_Nm_per_m"].get<double>(),
                 w["max_runup_m"].get<double>());
+    print_design_estimate(summary, it.key());
   }
 }
 

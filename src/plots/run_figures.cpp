@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/format.h"
 #include "plots/figure_inputs.h"
 #include "plots/gnuplot.h"
 #include "plots/plot_figures.h"
@@ -54,22 +55,32 @@ std::optional<GnuplotFigure> mean_velocity_figure(const RunFolder& run, int heig
 
 struct ProfileFit {
   double surface_velocity = NAN;  // u_s, m/s
-  double depth = NAN;             // h, m
+  double depth = NAN;             // h, m (fitted; the section's top in runs before the depth was fitted)
+  double r_squared = NAN;         // NaN in runs before R^2 was reported
 };
 using ProfileFits = std::vector<std::pair<double, ProfileFit>>;  // by time, s
 
+// A profile time and which kinds of layer it has points of: a plot element without points makes gnuplot
+// warn, so the elements are written only for what is there.
+struct ProfileTime {
+  double time = 0.0;
+  bool fitted = false;  // layers used by the fit (every occupied layer, in runs without the `fitted` column)
+  bool sparse = false;  // occupied layers below the minimum count, left out of the fit
+};
+
 // Profile times in file order, keeping only those with an occupied layer.
-std::vector<double> profile_times(const CsvTable& t) {
+std::vector<ProfileTime> profile_times(const CsvTable& t) {
   const std::vector<double> time = t.values("time_s");
   const std::vector<double> u = t.values("u_mean_m_per_s");
   const std::vector<double> count = t.values("count");
+  const std::vector<double> fitted = t.has("fitted") ? t.values("fitted") : std::vector<double>(time.size(), 1.0);
   t.index("z_mid_m");
-  std::vector<double> times;
+  std::vector<ProfileTime> times;
   for (std::size_t i = 0; i < time.size(); ++i) {
     if (!std::isfinite(time[i]) || !(count[i] > 0) || !std::isfinite(u[i])) continue;
-    if (std::none_of(times.begin(), times.end(), [&](double s) { return std::abs(s - time[i]) < 1e-6; })) {
-      times.push_back(time[i]);
-    }
+    auto at = std::find_if(times.begin(), times.end(), [&](const ProfileTime& p) { return std::abs(p.time - time[i]) < 1e-6; });
+    if (at == times.end()) at = times.insert(times.end(), ProfileTime{time[i]});
+    (fitted[i] == 1.0 ? at->fitted : at->sparse) = true;
   }
   return times;
 }
@@ -80,12 +91,15 @@ ProfileFits profile_fits(const RunFolder& run) {
   if (const std::optional<CsvTable> f = read_if_present(run.dir / "profile_fits.csv")) {
     const std::vector<double> ft = f->values("time_s");
     const std::vector<double> us = f->values("surface_velocity_m_per_s");
-    const std::vector<double> h = f->values("depth_m");
-    for (std::size_t i = 0; i < ft.size(); ++i) fits.push_back({ft[i], {us[i], h[i]}});
+    const std::vector<double> h = f->values(f->has("takahashi_depth_m") ? "takahashi_depth_m" : "depth_m");
+    const std::vector<double> r2 = f->has("r_squared") ? f->values("r_squared") : std::vector<double>(ft.size(), NAN);
+    for (std::size_t i = 0; i < ft.size(); ++i) fits.push_back({ft[i], {us[i], h[i], r2[i]}});
   } else if (const nlohmann::json* p = json_at(run.summary, {"analysis", "profiles"}); p && p->is_array()) {
     for (const nlohmann::json& e : *p) {
+      const bool fitted_depth = json_at(e, {"takahashi_depth_m"}) != nullptr;
       fits.push_back({number_at(e, {"time"}),
-                      {number_at(e, {"surface_velocity_m_per_s"}), number_at(e, {"depth_m"})}});
+                      {number_at(e, {"surface_velocity_m_per_s"}),
+                       number_at(e, {fitted_depth ? "takahashi_depth_m" : "depth_m"}), number_at(e, {"r_squared"})}});
     }
   }
   return fits;
@@ -98,15 +112,15 @@ std::optional<ProfileFit> fit_at(const ProfileFits& fits, double when) {
   return std::nullopt;
 }
 
-// "t1 = ...; us1 = ...; h1 = ..." per profile time.
-std::string profile_variables(const std::vector<double>& times, const ProfileFits& fits) {
+// "t1 = ...; us1 = ...; h1 = ...; r2_1 = ..." per profile time.
+std::string profile_variables(const std::vector<ProfileTime>& times, const ProfileFits& fits) {
   std::string b;
   for (std::size_t k = 0; k < times.size(); ++k) {
     const std::string i = std::to_string(k + 1);
-    b += "t" + i + " = " + number(times[k]);
-    if (const std::optional<ProfileFit> fit = fit_at(fits, times[k])) {
-      b += "; us" + i + " = " + number(fit->surface_velocity) + "; h" + i + " = " + number(fit->depth) +
-           "  # s, m/s, m";
+    b += "t" + i + " = " + number(times[k].time);
+    if (const std::optional<ProfileFit> fit = fit_at(fits, times[k].time)) {
+      b += "; us" + i + " = " + number(fit->surface_velocity) + "; h" + i + " = " + number(fit->depth) + "; r2_" +
+           i + " = " + number(fit->r_squared) + "  # s, m/s, m, -";
     } else {
       b += "  # s (no Takahashi fit at this time)";
     }
@@ -115,42 +129,89 @@ std::string profile_variables(const std::vector<double>& times, const ProfileFit
   return b;
 }
 
-// The points of each time and, where there is a fit, its line.
-std::string profile_plot(const std::vector<double>& times, const ProfileFits& fits, bool any_fit) {
-  std::string b = "plot ";
+// The key's title of time i: the fit's numbers, or why there is none.
+std::string profile_title(const std::string& i, bool fitted, bool with_r2) {
+  if (!fitted) return "sprintf('t = %g s  (no fit: too few layers of enough particles)', t" + i + ")";
+  if (!with_r2) return "sprintf('t = %g s  (u_s = %.1f m/s, h = %.2f m)', t" + i + ", us" + i + ", h" + i + ")";
+  return "sprintf('t = %g s  (u_s = %.1f m/s, h = %.2f m, R² = %.2f)', t" + i + ", us" + i + ", h" + i + ", r2_" + i +
+         ")";
+}
+
+// The plot elements of time i: fitted layers as filled points with their spread u ± std (x error bars),
+// layers left out as open points, and the fitted line from the bed to h.
+std::vector<std::string> profile_elements(const std::string& i, const ProfileTime& when, bool fitted, bool with_spread,
+                                          bool with_r2) {
+  const std::string lt = " lt " + i;
+  const std::string at = "abs(column('time_s') - t" + i + ") < 1e-6 && column('count') > 0";
+  std::vector<std::string> e;
+  std::string title = " title " + profile_title(i, fitted, with_r2);
+  if (when.fitted) {
+    const std::string fitted_layer = with_spread ? " && column('fitted') == 1" : "";
+    e.push_back("data using (" + at + fitted_layer + " ? column('u_mean_m_per_s') : NaN):'z_mid_m'" +
+                (with_spread ? ":(column('count') > 1 ? column('u_std_m_per_s') : 0) with xerrorbars" : " with points") +
+                lt + " pt 7 ps 1.1" + title);
+    title = " notitle";
+  }
+  if (when.sparse) {
+    e.push_back("data using (" + at + " && column('fitted') == 0 ? column('u_mean_m_per_s') : NaN):'z_mid_m' with points" +
+                lt + " pt 6 ps 1.1" + title);
+  }
+  if (fitted) {
+    e.push_back("[z=0:h" + i + "] '+' using (takahashi(z, us" + i + ", h" + i + ")):(z) with lines" + lt +
+                " lw 2 notitle");
+  }
+  return e;
+}
+
+// The points of each time and, where there is a fit, its line; then the key's legend of the symbols.
+std::string profile_plot(const std::vector<ProfileTime>& times, const ProfileFits& fits, bool with_spread,
+                         bool with_r2, int min_count) {
+  std::vector<std::string> parts;
+  bool any_fit = false, any_sparse = false;
   for (std::size_t k = 0; k < times.size(); ++k) {
-    const std::string i = std::to_string(k + 1);
-    const std::string lt = " lt " + i;
-    const bool fitted = fit_at(fits, times[k]).has_value();
-    if (k > 0) b += ", \\\n     ";
-    b += "data using (abs(column('time_s') - t" + i +
-         ") < 1e-6 && column('count') > 0 ? column('u_mean_m_per_s') : NaN):'z_mid_m' with points" + lt +
-         " pt 7 ps 1.1 title ";
-    b += fitted ? "sprintf('t = %g s  (u_s = %.1f m/s, h = %.2f m)', t" + i + ", us" + i + ", h" + i + ")"
-                : "sprintf('t = %g s', t" + i + ")";
-    if (fitted) {
-      b += ", \\\n     [z=0:h" + i + "] '+' using (takahashi(z, us" + i + ", h" + i + ")):(z) with lines" + lt +
-           " lw 2 notitle";
+    const bool fitted = fit_at(fits, times[k].time).has_value();
+    any_fit = any_fit || fitted;
+    any_sparse = any_sparse || times[k].sparse;
+    for (std::string& e : profile_elements(std::to_string(k + 1), times[k], fitted, with_spread, with_r2)) {
+      parts.push_back(std::move(e));
     }
   }
-  if (any_fit) b += ", \\\n     keyentry with lines lc 'black' lw 2 title 'lines: Takahashi fit'";
+  const std::string n = min_count > 0 ? std::to_string(min_count) : std::string("the minimum of");
+  if (with_spread) {
+    parts.push_back("keyentry with xerrorbars pt 7 lc 'black' title 'filled: layer mean u ± standard deviation, "
+                    "layers of >= " + n + " particles (fitted)'");
+  }
+  if (any_sparse) parts.push_back("keyentry with points pt 6 lc 'black' title 'open: layers of fewer particles (not fitted)'");
+  if (any_fit) parts.push_back("keyentry with lines lc 'black' lw 2 title 'lines: Takahashi fit'");
+  std::string b = "plot ";
+  for (std::size_t k = 0; k < parts.size(); ++k) b += (k ? ", \\\n     " : "") + parts[k];
   return b + "\n";
 }
 
 std::optional<GnuplotFigure> velocity_profiles_figure(const RunFolder& run, int height) {
   const std::optional<CsvTable> t = read_if_present(run.dir / "velocity_profiles.csv");
   if (!t) return std::nullopt;
-  const std::vector<double> times = profile_times(*t);
+  const std::vector<ProfileTime> times = profile_times(*t);
   if (times.empty()) return std::nullopt;
   const ProfileFits fits = profile_fits(run);
   const bool any_fit =
-      std::any_of(times.begin(), times.end(), [&](double when) { return fit_at(fits, when).has_value(); });
+      std::any_of(times.begin(), times.end(), [&](const ProfileTime& p) { return fit_at(fits, p.time).has_value(); });
+  const bool any_sparse = std::any_of(times.begin(), times.end(), [](const ProfileTime& p) { return p.sparse; });
+  // Runs before the per-layer spread: points only.
+  const bool with_spread = t->has("u_std_m_per_s") && t->has("fitted");
+  const bool with_r2 = std::any_of(fits.begin(), fits.end(), [](const auto& f) { return std::isfinite(f.second.r_squared); });
+  int min_count = 0;
+  if (const std::optional<CsvTable> f = read_if_present(run.dir / "profile_fits.csv"); f && f->has("min_layer_count")) {
+    const std::vector<double> m = f->values("min_layer_count");
+    if (!m.empty() && std::isfinite(m.front())) min_count = static_cast<int>(m.front());
+  }
 
   const std::string fig = run.deposition ? "Figs 22, 23" : "Figs 5, 6";
   std::string b;
   b += "# " + fig + ": flow velocity vs height above the bed at each profile time (points, from\n";
-  b += "# velocity_profiles.csv, occupied layers only) and the fitted Takahashi profile (lines)\n";
-  b += "#   u(z) = u_s (1 - (1 - z/h)^1.5), u_s and h per time from profile_fits.csv.\n";
+  b += "# velocity_profiles.csv: filled the layers fitted, with u +- the layer's standard deviation; open the\n";
+  b += "# layers of too few particles) and the fitted Takahashi profile (lines)\n";
+  b += "#   u(z) = u_s (1 - (1 - z/h)^1.5), u_s, h and R^2 per time from profile_fits.csv.\n";
   b += "data = " + quote("../velocity_profiles.csv") + "\n";
   b += "takahashi(z, us, h) = us * (1 - (1 - z/h)**1.5)\n";
   b += profile_variables(times, fits);
@@ -160,8 +221,10 @@ std::optional<GnuplotFigure> velocity_profiles_figure(const RunFolder& run, int 
   b += "set ylabel 'height above the bed z (m)'\n";
   b += "set yrange [0:*]\n";
   b += "set samples 200\n";
-  b += top_left_key(static_cast<int>(times.size()) + (any_fit ? 1 : 0), height);
-  b += profile_plot(times, fits, any_fit);
+  b += "set errorbars small\n";
+  const int legend = (with_spread ? 1 : 0) + (any_sparse ? 1 : 0) + (any_fit ? 1 : 0);
+  b += top_left_key(static_cast<int>(times.size()) + legend, height);
+  b += profile_plot(times, fits, with_spread, with_r2, min_count);
   return GnuplotFigure{"velocity_profiles", b};
 }
 
@@ -196,34 +259,67 @@ std::map<std::string, WallFiles> wall_files(const fs::path& dir) {
   return walls;
 }
 
+// The design estimate's numbers as script variables (summary.json analysis.wall_design_estimates.<wall>),
+// and the label and key title that show them; empty without an estimate.
+struct DesignEstimateText {
+  std::string variables, label, title;
+  double label_lines = 1;  // the label sits this many lines above the design line (it is centred on its anchor)
+};
+
+DesignEstimateText design_estimate_text(const RunFolder& run, const std::string& wall) {
+  DesignEstimateText t;
+  const auto at = [&](const char* key) { return number_at(run.summary, {"analysis", "wall_design_estimates", wall.c_str(), key}); };
+  const double design = at("design_force_N_per_m");
+  if (!std::isfinite(design)) return t;
+  const std::string from = "  # summary.json analysis.wall_design_estimates." + wall + ".";
+  t.variables = "F_design = " + number(design / 1e6) + "  # MN/m: summary.json analysis.wall_design_estimates." +
+                wall + ".design_force_N_per_m / 1e6\n";
+  t.label = "sprintf('design estimate F = %.2f MN/m', F_design)";
+  t.title = "'design estimate F = alpha rho v^2 h'";
+  const double v = at("upstream_velocity_m_per_s"), h = at("upstream_depth_m"), c = at("solid_fraction");
+  if (std::isfinite(v) && std::isfinite(h) && std::isfinite(c)) {
+    t.variables += "v_design = " + number(v) + "; h_design = " + number(h) + "; c_design = " + number(c) + from +
+                   "upstream_velocity_m_per_s, upstream_depth_m, solid_fraction\n";
+    // The dense core 15 m upstream's numbers; a longer title makes gnuplot warn that it cannot fit the key.
+    t.title = "sprintf('design estimate F = alpha rho v^2 h: v = %.1f m/s, h = %.2f m, c = %.2f', v_design, h_design, "
+              "c_design)";
+  }
+  const double peak = at("peak_to_design"), mean = at("mean_after_impact_to_design"), when = at("time");
+  if (std::isfinite(peak) && std::isfinite(mean) && std::isfinite(when)) {
+    t.variables += "peak_to_F = " + number(peak) + "; mean_to_F = " + number(mean) + "; t_design = " + number(when) +
+                   from + "peak_to_design, mean_after_impact_to_design, time\n";
+    // Two lines (a double-quoted format, for the \n): one would run across the curves.
+    t.label = "sprintf(\"design estimate F = %.2f MN/m (at t = %.2f s)\\nmeasured: peak = %.1f F, mean after impact "
+              "= %.1f F\", F_design, t_design, peak_to_F, mean_to_F)";
+    t.label_lines = 2;
+  }
+  return t;
+}
+
 GnuplotFigure wall_force_figure(const RunFolder& run, const std::string& wall, const fs::path& totals) {
-  const double design =
-      number_at(run.summary, {"analysis", "wall_design_estimates", wall.c_str(), "design_force_N_per_m"});
+  const DesignEstimateText design = design_estimate_text(run, wall);
+  const bool with_design = !design.variables.empty();
   std::string b;
   b += "# Fig. 17: total normal force on wall " + wall + " per unit width, mean and peak over each\n";
   b += "# output interval, from " + totals.filename().string() + "; forces shown in MN/m.\n";
   b += "data = " + quote("../" + totals.filename().string()) + "\n";
-  if (std::isfinite(design)) {
-    b += "F_design = " + number(design / 1e6) + "  # MN/m: summary.json analysis.wall_design_estimates." + wall +
-         ".design_force_N_per_m / 1e6\n";
-  }
+  b += design.variables;
   b += "set title " + quote("Fig. 17 - total normal force on wall " + wall + " vs time (" + run.scene + ")") + "\n";
   b += "set xlabel 'time t (s)'\n";
   b += "set ylabel 'total normal force per unit width (MN/m)'\n";
-  // Below: inside, the key would sit on the design line, which runs along the top.
+  // Below: inside, the key would sit on the curves or on the design line.
   b += "set key below Left reverse\n";
-  if (std::isfinite(design)) {
-    b += "set label 1 sprintf('design estimate F = %.2f MN/m', F_design) at graph 0.98, first F_design "
-         "right offset 0,0.8 front\n";
+  if (with_design) {
+    // On an opaque box: a curve that crosses it must not hide the numbers.
+    b += "set style textbox opaque noborder\n";
+    b += "set label 1 " + design.label + " at graph 0.98, first F_design right offset 0," +
+         format_double(0.8 * design.label_lines, "%.1f") + " front boxed\n";
   }
   b += "plot data using 'time_s':(column('normal_force_peak_N_per_m') / 1e6) with lines lw 1 "
        "lc rgb '#ee7733' title 'peak per interval', \\\n"
        "     data using 'time_s':(column('normal_force_mean_N_per_m') / 1e6) with lines lw 2 "
        "lc rgb '#0044aa' title 'mean per interval'";
-  if (std::isfinite(design)) {
-    b += ", \\\n     F_design with lines dt 2 lw 2 lc 'black' "
-         "title 'design estimate F = alpha rho v^2 h'";
-  }
+  if (with_design) b += ", \\\n     F_design with lines dt 2 lw 2 lc 'black' title " + design.title;
   b += "\n";
   return {"wall_force_" + wall, b};
 }

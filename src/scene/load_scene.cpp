@@ -522,10 +522,12 @@ AnalysisSettings read_analysis(const JsonReader& a) {
   an.bed = a.string("bed", true);
   an.flow_direction = unit_vector(a, "flow_direction", an.flow_direction);
   if (a.has("profiles")) {
-    const JsonReader p = a.object("profiles", {"times", "half_width", "layers", "section"});
+    const JsonReader p = a.object("profiles", {"times", "half_width", "layers", "min_layer_count", "section"});
     an.profile_times = increasing_times(p, "times");
     an.profile_half_width = p.number_or("half_width", an.profile_half_width, NumberRule::positive(), "m");
     an.profile_layers = static_cast<int>(p.integer_or("layers", an.profile_layers, IntRule::int_at_least(1)));
+    an.profile_min_layer_count =
+        static_cast<int>(p.integer_or("min_layer_count", an.profile_min_layer_count, IntRule::int_at_least(1)));
     if (p.has("section")) an.profile_section = p.number("section", NumberRule::any(), "m");
   }
   if (a.has("fields")) {
@@ -537,6 +539,7 @@ AnalysisSettings read_analysis(const JsonReader& a) {
   an.head_count = static_cast<int>(a.integer_or("head_count", an.head_count, IntRule::int_at_least(2)));
   an.radius_class_width = a.number_or("radius_class_width", an.radius_class_width, NumberRule::positive(), "m");
   an.wall_alpha = a.number_or("wall_alpha", an.wall_alpha, NumberRule::positive());
+  an.wall_dense_fraction = a.number_or("wall_dense_fraction", an.wall_dense_fraction, NumberRule::interval(0.0, true, 1.0, true));
   return an;
 }
 
@@ -698,7 +701,7 @@ Scene build_scene(const json& root, const std::string& file) {
   if (r.has("analysis")) {
     s.analysis = read_analysis(r.object("analysis",
                                         {"bed", "flow_direction", "profiles", "fields", "plain_start", "deposit_velocity",
-                                         "head_count", "radius_class_width", "wall_alpha"},
+                                         "head_count", "radius_class_width", "wall_alpha", "wall_dense_fraction"},
                                         "an object {\"bed\": wall name, ...}"));
   }
   if (r.has("domain")) s.domain = read_domain(r.object("domain", {"min", "max"}, "an object {\"min\": [x, y], \"max\": [x, y]}"));

@@ -141,6 +141,7 @@ struct AnalysisSettings {
   std::vector<double> profile_times;   // s, velocity profiles in a cross section (Figs 5, 6, 22)
   double profile_half_width = 5.0;     // m, half width of the cross section along the flow
   int profile_layers = 8;              // layers from the bed to the surface
+  int profile_min_layer_count = 5;     // particles a layer needs to take part in the Takahashi fit
   std::optional<double> profile_section;  // s of the section along the flow; absent: the flow's centroid
   std::vector<double> field_times;     // s, per-particle velocity fields (Figs 7-11, 20, 21, 25)
   std::optional<double> plain_start;   // along-flow s where the plain begins: head sample of §5
@@ -148,6 +149,9 @@ struct AnalysisSettings {
   int head_count = 100;                // particles nearest the head for the radius-by-rank line (Figs 27-31)
   double radius_class_width = 0.05;    // m, radius classes of the passes analysis (Fig. 26)
   double wall_alpha = 1.0;             // alpha of the design estimate F = alpha rho v^2 h per unit width
+  // Solid fraction above which a slice of the section upstream of a wall belongs to the flow's dense core,
+  // whose depth, velocity and density the design estimate uses (analysis/dense_core.h says why 0.25).
+  double wall_dense_fraction = 0.25;
 };
 
 struct Domain {

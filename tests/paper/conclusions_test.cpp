@@ -149,7 +149,13 @@ TEST_F(PaperScenes, Conclusion6ParticlesRunUpTheWallAndFallBack) {
   EXPECT_GT(w["max_falling_speed_m_per_s"].get<double>(), 1.0);
   EXPECT_TRUE(w["ran_up_and_fell_back"].get<bool>());
   EXPECT_GT(w["peak_normal_force_N_per_m"].get<double>(), w["mean_normal_force_after_impact_N_per_m"].get<double>());
-  EXPECT_TRUE(summary("wall_impact")["analysis"]["wall_design_estimates"]["dam"]["design_force_N_per_m"].is_number());
+  // The design estimate is the dense core's (analysis/dense_core.h): every slice of it, so its mean, at or above
+  // the threshold; beside it the measured peak as a multiple of it.
+  const auto e = summary("wall_impact")["analysis"]["wall_design_estimates"]["dam"];
+  const double design = e["design_force_N_per_m"].get<double>();
+  EXPECT_GT(design, 0.0);
+  EXPECT_GE(e["solid_fraction"].get<double>(), e["dense_fraction_threshold"].get<double>());
+  EXPECT_NEAR(e["peak_to_design"].get<double>() * design, w["peak_normal_force_N_per_m"].get<double>(), 1e-9 * design);
   EXPECT_TRUE(fs::exists(*dir_ / "wall_impact/wall_dam_elements.csv"));
 }
 

@@ -51,6 +51,20 @@ inline std::string fmt(const char* format, double a, double b = 0, double c = 0,
   return buf;
 }
 
+// The profile CSVs as debrisbox 0.4.0 wrote them (h the section's top, no spread, no R^2): still drawn.
+inline void write_profiles_before_the_depth_fit(const fs::path& dir, const std::string& scene) {
+  std::string vp = provenance(scene) + "time_s,s_center_m,layer,z_mid_m,u_mean_m_per_s,count,u_takahashi_m_per_s\n";
+  std::string pf = provenance(scene) +
+                   "time_s,s_center_m,depth_m,count,surface_velocity_m_per_s,mean_velocity_m_per_s,"
+                   "mean_to_surface,takahashi_residual,solid_fraction\n";
+  for (int layer = 0; layer < 4; ++layer) {
+    vp += "2.000000,50.0," + std::to_string(layer) + fmt(",%.6g,%.6g,10,0\n", 0.5 + layer, 2.0 + layer);
+  }
+  pf += "2.000000,50.0,4,40,8,4.8,0.6,0.2,0.6\n";
+  write(dir / "velocity_profiles.csv", vp);
+  write(dir / "profile_fits.csv", pf);
+}
+
 // A slope run: mean velocity, profiles with fits, a wall with its totals, elements and run-up,
 // passes, head radii and a summary. `speed` scales the velocities so that two runs differ.
 inline void write_slope_run(const fs::path& dir, const std::string& scene, double speed, bool with_summary = true) {
@@ -73,21 +87,30 @@ inline void write_slope_run(const fs::path& dir, const std::string& scene, doubl
   write(dir / "flow_metrics.csv", fm);
   write(dir / "series.csv", series);
 
-  std::string vp = head + "time_s,s_center_m,layer,z_mid_m,u_mean_m_per_s,count,u_takahashi_m_per_s\n";
+  // Profiles as written since the depth is fitted: the layer's spread and whether it was fitted, and the
+  // fit's depth h beside the section's top (depth_m, 0.5 m higher, so that a test can tell which is drawn).
+  // t = 4.5 has no fit (empty cells, as written for too few fitted layers).
+  std::string vp = head + "time_s,s_center_m,layer,z_mid_m,u_mean_m_per_s,count,u_std_m_per_s,fitted,u_takahashi_m_per_s\n";
   std::string pf = head +
                    "time_s,s_center_m,depth_m,count,surface_velocity_m_per_s,mean_velocity_m_per_s,"
-                   "mean_to_surface,takahashi_residual,solid_fraction\n";
+                   "mean_to_surface,takahashi_residual,solid_fraction,takahashi_depth_m,r_squared,fitted_layers,"
+                   "min_layer_count,flyers,max_top_m\n";
   for (double t : {1.5, 3.0, 4.5}) {
     const double h = 4.0 + t, us = speed * (3.0 + t);
+    const bool fitted = t < 4.0;
     for (int layer = 0; layer < 7; ++layer) {
       const double z = (layer + 0.5) * h / 6.0;
       const double fit = z < h ? us * (1.0 - std::pow(1.0 - z / h, 1.5)) : us;
-      // The top layer is empty, as in real profiles: count 0 and u 0, which must not be drawn.
-      const bool empty = layer == 6;
+      // The top layer is empty, as in real profiles: count 0 and u 0, which must not be drawn; the one
+      // below holds 2 particles, under the minimum of 5: drawn open, not fitted.
+      const bool empty = layer == 6, sparse = layer == 5;
       vp += fmt("%.6f,50.0,", t) + std::to_string(layer) + fmt(",%.6g,%.6g,", z, empty ? 0.0 : 0.9 * fit + 1.0) +
-            (empty ? "0" : "12") + fmt(",%.6g\n", fit);
+            (empty ? "0," : sparse ? "2,0.5," : "12,1.5,") + (sparse || empty ? "0," : "1,") +
+            (fitted ? fmt("%.6g", fit) : std::string()) + "\n";
     }
-    pf += fmt("%.6f,50.0,%.6g,84,%.6g,", t, h, us) + fmt("%.6g,0.6,0.2,0.6\n", 0.6 * us);
+    pf += fmt("%.6f,50.0,%.6g,84,", t, h + 0.5) + (fitted ? fmt("%.6g", us) : std::string()) +
+          fmt(",%.6g,", 0.6 * us) + (fitted ? "0.6,0.2," : ",,") + "0.6," + (fitted ? fmt("%.6g,0.95,", h) : ",,") +
+          "5,5,1," + fmt("%.6g\n", h + 3.0);
   }
   write(dir / "velocity_profiles.csv", vp);
   write(dir / "profile_fits.csv", pf);
@@ -134,6 +157,8 @@ inline void write_slope_run(const fs::path& dir, const std::string& scene, doubl
               fmt("%.6g", 0.45 + 0.01 * speed) +
               ", \"mean_radius_m\": 0.4, \"slope_m_per_rank\": -0.009}},\n"
               " \"wall_design_estimates\": {\"dam\": {\"alpha\": 1.0, \"design_force_N_per_m\": 3500000.0,\n"
+              "   \"upstream_velocity_m_per_s\": 12.0, \"upstream_depth_m\": 2.5, \"solid_fraction\": 0.35,\n"
+              "   \"peak_to_design\": 4.0, \"mean_after_impact_to_design\": 1.5, \"time\": 3.5,\n"
               "   \"formula\": \"F = alpha rho v^2 h per unit width\"}}},\n"
               " \"scene\": {\"file\": \"scenes/" +
               scene + ".json\", \"hash\": \"0123456789abcdef\", \"name\": \"" + scene +

@@ -77,20 +77,32 @@ TEST_F(RunFiguresTest, FiguresNameTheirFigureNumberSceneUnitsAndFittedValues) {
   EXPECT_TRUE(contains(mv, "'time t (s)'") && contains(mv, "(m/s)'"));
   EXPECT_FALSE(contains(mv, "head_sample"));
 
-  // u_s and h of each time come from profile_fits.csv (t = 3: h = 7, u_s = 5 * 6), and the
-  // points exclude the empty layers.
+  // u_s, the fitted h (not the section's top, 0.5 m higher) and R^2 of each time come from
+  // profile_fits.csv (t = 3: h = 7, u_s = 5 * 6); t = 4.5 has no fit. The points exclude the empty
+  // layers; the fitted ones carry their spread as error bars, the sparse ones are drawn open.
   const std::string vp = script_of(plots, "velocity_profiles");
   EXPECT_TRUE(contains(vp, "Figs 5, 6"));
   EXPECT_TRUE(contains(vp, "us * (1 - (1 - z/h)**1.5)"));
-  EXPECT_TRUE(contains(vp, "t2 = 3; us2 = 30; h2 = 7"));
-  EXPECT_TRUE(contains(vp, "t3 = 4.5;"));
+  EXPECT_TRUE(contains(vp, "t2 = 3; us2 = 30; h2 = 7; r2_2 = 0.95"));
+  EXPECT_TRUE(contains(vp, "t3 = 4.5  # s (no Takahashi fit at this time)"));
   EXPECT_TRUE(contains(vp, "column('count') > 0"));
+  EXPECT_TRUE(contains(vp, "column('fitted') == 1 ? column('u_mean_m_per_s')"));
+  EXPECT_TRUE(contains(vp, "column('u_std_m_per_s') : 0) with xerrorbars"));
+  EXPECT_TRUE(contains(vp, "column('fitted') == 0 ? column('u_mean_m_per_s') : NaN):'z_mid_m' with points"));
+  EXPECT_TRUE(contains(vp, "layers of >= 5 particles (fitted)"));
+  EXPECT_TRUE(contains(vp, "R² = %.2f"));
+  EXPECT_TRUE(contains(vp, "[z=0:h2]"));
+  EXPECT_FALSE(contains(vp, "[z=0:h3]"));
   EXPECT_TRUE(contains(vp, "'flow velocity u (m/s)'") && contains(vp, "'height above the bed z (m)'"));
 
   const std::string force = script_of(plots, "wall_force_dam");
   EXPECT_TRUE(contains(force, "Fig. 17"));
   EXPECT_TRUE(contains(force, "F_design = 3.5  # MN/m"));
   EXPECT_TRUE(contains(force, "design estimate"));
+  // The dense core's numbers and the measured forces as multiples of F.
+  EXPECT_TRUE(contains(force, "v_design = 12; h_design = 2.5; c_design = 0.35"));
+  EXPECT_TRUE(contains(force, "peak_to_F = 4; mean_to_F = 1.5"));
+  EXPECT_TRUE(contains(force, "measured: peak = %.1f F, mean after impact = %.1f F"));
   EXPECT_TRUE(contains(force, "'../wall_dam.csv'"));
   EXPECT_TRUE(contains(force, "(MN/m)'"));
   const std::string moment = script_of(plots, "wall_moment_dam");
@@ -128,6 +140,19 @@ TEST_F(RunFiguresTest, WithoutSummaryTheSceneComesFromTheProvenanceAndLinesFromT
   EXPECT_FALSE(contains(script_of(plots, "wall_force_dam"), "F_design"));
   const std::string hr = script_of(plots, "head_radii");
   EXPECT_TRUE(contains(hr, "a_initial = ") && contains(hr, "a_final = "));
+}
+
+TEST_F(RunFiguresTest, ProfilesOfRunsBeforeTheDepthFitAreStillDrawn) {
+  // 0.4.0's CSVs: no spread, no fitted flag, h the section's top (depth_m). Drawn as points with their fit.
+  REQUIRE_GNUPLOT();
+  write_profiles_before_the_depth_fit(dir_, "old");
+  const std::vector<PlotResult> plots = plot_run(dir_.string(), 640, 480);
+  ASSERT_EQ(names(plots), std::set<std::string>{"velocity_profiles"});
+  const std::string vp = script_of(plots, "velocity_profiles");
+  EXPECT_TRUE(contains(vp, "t1 = 2; us1 = 8; h1 = 4; r2_1 = NaN"));
+  EXPECT_FALSE(contains(vp, "xerrorbars"));
+  EXPECT_FALSE(contains(vp, "R²"));
+  expect_png(plots[0].png, 640, 480);
 }
 
 TEST_F(RunFiguresTest, RunWithoutInputsGivesNoPlots) {
