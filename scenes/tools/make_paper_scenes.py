@@ -58,9 +58,14 @@ WATER = {"density": 1500, "drag_coefficients": [
 # no values given; off). TABLE1 is the reproduction with the paper's statements alone.
 # `wall_mu`: Table 1 gives one friction coefficient, 0.1; that the rough bed has the grains' own is this
 # reproduction's reading, not the paper's statement.
-TABLE1 = {"bump_height": 3.0, "bump_spacing": 60.0, "rolling_resistance": 0.0, "damping": None, "wall_mu": 0.1}
-# The calibrated set: see README "Calibration" for the study that chose it.
-CALIBRATED = dict(TABLE1)
+# `grain_mu` is Table 1's own mu: varied only to show what the deposit needs (the study's evidence), never in
+# a calibrated set.
+TABLE1 = {"bump_height": 3.0, "bump_spacing": 60.0, "rolling_resistance": 0.0, "damping": None, "wall_mu": 0.1,
+          "grain_mu": 0.1}
+# The calibrated set: see README "Calibration" for the study that chose it (scenes/tools/calibration_study.py):
+# a rough rock bed's friction and the rolling resistance of grains that are not round; no global damping (any
+# Ci that shortens the deposit delays the first impact on the dam by 2 s or more).
+CALIBRATED = dict(TABLE1, rolling_resistance=0.1, wall_mu=0.5)
 
 
 def rough_slope(stop_at=SLOPE_LENGTH, height=3.0, spacing=60.0):
@@ -140,6 +145,8 @@ def variant_note(v):
     parts = []
     if (v["bump_height"], v["bump_spacing"]) != (TABLE1["bump_height"], TABLE1["bump_spacing"]):
         parts.append(f"bed bumps {v['bump_height']:g} m every {v['bump_spacing']:g} m")
+    if v.get("grain_mu", TABLE1["grain_mu"]) != TABLE1["grain_mu"]:
+        parts.append(f"grain friction mu = {v['grain_mu']:g} (not Table 1's 0.1)")
     if v["wall_mu"] != TABLE1["wall_mu"]:
         parts.append(f"bed and wall friction mu = {v['wall_mu']:g}")
     if v["rolling_resistance"] > 0.0:
@@ -152,7 +159,8 @@ def variant_note(v):
 def flow_scenes(v, compaction_ref):
     """The four flow scenes of variant `v` (TABLE1, CALIBRATED or one of the study's), name -> scene."""
     slope = lambda stop_at=SLOPE_LENGTH: rough_slope(stop_at, v["bump_height"], v["bump_spacing"])
-    law = {"particle_particle": with_rolling(TABLE1_PP, v["rolling_resistance"]),
+    law = {"particle_particle": with_rolling(dict(TABLE1_PP, mu=v.get("grain_mu", TABLE1["grain_mu"])),
+                                             v["rolling_resistance"]),
            "particle_wall": with_rolling(dict(TABLE1_PW, mu=v["wall_mu"]), v["rolling_resistance"])}
     note = variant_note(v)
     bumps = (f"then has a {v['bump_height']:g} m bump every {v['bump_spacing']:g} m up to 600 m"
