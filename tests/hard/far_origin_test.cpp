@@ -30,6 +30,7 @@
 #include <string>
 #include <vector>
 
+#include "common/line_fit.h"
 #include "../physics/physics_fixture.h"
 #include "scene/scene_error.h"
 
@@ -44,17 +45,8 @@ struct Motion {
   double alpha_r;  // m/s^2, |angular acceleration| * R
 };
 
-double slope_of(const std::vector<double>& t, const std::vector<double>& v) {
-  double st = 0, sv = 0, stt = 0, stv = 0;
-  const double n = static_cast<double>(t.size());
-  for (std::size_t k = 0; k < t.size(); ++k) {
-    st += t[k];
-    sv += v[k];
-    stt += t[k] * t[k];
-    stv += t[k] * v[k];
-  }
-  return (n * stv - st * sv) / (n * stt - st * st);
-}
+// The least-squares slope of v against t (the one line fit, common/line_fit.h).
+double slope_of(const std::vector<double>& t, const std::vector<double>& v) { return fit_line(t, v).slope; }
 
 // The incline scene with its upper end at (x0, y0), as tests/physics/incline_test.cpp builds it.
 std::string incline_scene(double mu, double x0, double y0) {

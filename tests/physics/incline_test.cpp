@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/line_fit.h"
 #include "physics_fixture.h"
 
 namespace debrisbox {
@@ -22,17 +23,8 @@ struct Motion {
   double alpha_r;  // m/s^2, |angular acceleration| * R
 };
 
-double slope_of(const std::vector<double>& t, const std::vector<double>& v) {
-  double st = 0, sv = 0, stt = 0, stv = 0;
-  const double n = static_cast<double>(t.size());
-  for (std::size_t k = 0; k < t.size(); ++k) {
-    st += t[k];
-    sv += v[k];
-    stt += t[k] * t[k];
-    stv += t[k] * v[k];
-  }
-  return (n * stv - st * sv) / (n * stt - st * st);
-}
+// The least-squares slope of v against t (the one line fit, common/line_fit.h).
+double slope_of(const std::vector<double>& t, const std::vector<double>& v) { return fit_line(t, v).slope; }
 
 Motion run_incline(double mu, double x0, double y0) {
   const double ux = std::cos(kTheta), uy = -std::sin(kTheta);

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "common/line_fit.h"
 #include "physics_fixture.h"
 
 namespace debrisbox {
@@ -22,21 +23,8 @@ namespace {
 constexpr double kG = 9.81, kR = 0.3, kKn = 9e6, kDensity = 2500.0;
 const double kMass = kDensity * M_PI * kR * kR;
 
-double slope_of(const std::vector<double>& t, const std::vector<double>& v) {
-  double mt = 0.0, mv = 0.0;
-  for (std::size_t k = 0; k < t.size(); ++k) {
-    mt += t[k];
-    mv += v[k];
-  }
-  mt /= static_cast<double>(t.size());
-  mv /= static_cast<double>(t.size());
-  double stt = 0.0, stv = 0.0;
-  for (std::size_t k = 0; k < t.size(); ++k) {
-    stt += (t[k] - mt) * (t[k] - mt);
-    stv += (t[k] - mt) * (v[k] - mv);
-  }
-  return stv / stt;
-}
+// The least-squares slope of v against t (the one line fit, common/line_fit.h).
+double slope_of(const std::vector<double>& t, const std::vector<double>& v) { return fit_line(t, v).slope; }
 
 // One disk of radius kR resting (at its static overlap) on a straight wall through the origin at angle
 // theta below the x axis, with gravity -g y; initial velocity v0 down the wall and spin w0.
