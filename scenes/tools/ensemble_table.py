@@ -20,7 +20,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from calibration_study import mean_sd, read_rows, run_sweep, sweep_arguments  # noqa: E402
 
-SETS = [("Table 1 only", "scenes"), ("calibrated", "scenes/calibrated")]
+SETS = [("Table 1 only", "scenes"), ("calibrated: μr 0.1, bed μ 0.5", "scenes/calibrated")]
 SCENES = ["dry_avalanche", "debris_flow", "wall_impact", "deposition"]
 
 
