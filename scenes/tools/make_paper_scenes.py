@@ -194,55 +194,56 @@ def flow_scenes(v, compaction_ref):
             s["water"] = WATER
         return common(s)
 
+    def continued(name, description, walls, end, domain, analysis, frames_settings):
+        """A scene that continues the debris flow's state at 6.5 s (the wall impact, the deposition)."""
+        return common({
+            "name": name,
+            "description": description + note,
+            "start": {"from": "debris_flow.json", "at": 6.5},
+            "gravity": GRAVITY_SLOPE,
+            "geometry": {"walls": walls},
+            "contact": law,
+            "water": WATER,
+            "time": {"dt": 2.5e-4, "end": end, "output_interval": 0.05},
+            "domain": domain,
+            "output": {"frames": frames_settings},
+            "analysis": analysis,
+            "watchdog": WATCHDOG,
+        })
+
     height = lambda x: bed_height(x, v["bump_height"], v["bump_spacing"])
     wall_base = (WALL_X, height(WALL_X))
     wall_top = (wall_base[0] + 60.0 * UP[0], wall_base[1] + 60.0 * UP[1])
     # The dam is a concrete check dam metres thick, not a sheet: its downstream side (the right walking from its
     # base up) is solid, so that a disk the flow presses into its face is pushed back out, as by the bed, rather
     # than passing through between two steps (a thin wall stopped 14 of 32 seed and perturbation runs with exit 3).
-    wall_impact = common({
-        "name": "wall_impact",
-        "description": "Figs 14-18: the debris flow's state at 6.5 s continued on the same slope with a 60 m "
-                       "vertical (world-vertical) check-dam wall at x = 210 m, made of 1 m wall elements whose "
-                       "forces are recorded, to 15 s." + note,
-        "start": {"from": "debris_flow.json", "at": 6.5},
-        "gravity": GRAVITY_SLOPE,
-        "geometry": {"walls": [
-            {"name": "slope", "points": points(slope()), "solid_side": "right"},
-            {"name": "dam", "points": points([wall_base, wall_top]), "record_forces": True, "element_length": 1.0,
-             "solid_side": "right"}]},
-        "contact": law,
-        "water": WATER,
-        "time": {"dt": 2.5e-4, "end": 15.0, "output_interval": 0.05},
-        "domain": {"min": [-50, -200], "max": [SLOPE_LENGTH + 50, 400]},
-        "analysis": {"bed": "slope", "flow_direction": [1, 0], "fields": {"times": [7.0, 9.0, 11.0, 12.0, 15.0]}},
-        "output": {"frames": frames(10, "window", window={"min": [150, -10], "max": [230, 60]}, force_vectors=True)},
-        "watchdog": WATCHDOG,
-    })
+    wall_impact = continued(
+        "wall_impact",
+        "Figs 14-18: the debris flow's state at 6.5 s continued on the same slope with a 60 m vertical "
+        "(world-vertical) check-dam wall at x = 210 m, made of 1 m wall elements whose forces are recorded, to 15 s.",
+        [{"name": "slope", "points": points(slope()), "solid_side": "right"},
+         {"name": "dam", "points": points([wall_base, wall_top]), "record_forces": True, "element_length": 1.0,
+          "solid_side": "right"}],
+        15.0, {"min": [-50, -200], "max": [SLOPE_LENGTH + 50, 400]},
+        {"bed": "slope", "flow_direction": [1, 0], "fields": {"times": [7.0, 9.0, 11.0, 12.0, 15.0]}},
+        frames(10, "window", window={"min": [150, -10], "max": [230, 60]}, force_vectors=True))
 
     kink = (KINK_X, height(KINK_X))
     plain_end = (kink[0] + 400.0 * HORIZONTAL[0], kink[1] + 400.0 * HORIZONTAL[1])
     s_plain = kink[0] * HORIZONTAL[0] + kink[1] * HORIZONTAL[1]
-    deposition = common({
-        "name": "deposition",
-        "description": "Figs 19-25: the debris flow's state at 6.5 s continued on a horizontal plane that begins "
-                       "at x = 200 m of the slope, to 18 s. The head sample is the front two-thirds of the "
-                       "particles that have entered the plane (paper section 5)." + note,
-        "start": {"from": "debris_flow.json", "at": 6.5},
-        "gravity": GRAVITY_SLOPE,
-        "geometry": {"walls": [{"name": "bed", "points": points(slope(KINK_X) + [plain_end]), "solid_side": "right"}]},
-        "contact": law,
-        "water": WATER,
-        "time": {"dt": 2.5e-4, "end": 18.0, "output_interval": 0.05},
-        "domain": {"min": [-50, -200], "max": [plain_end[0] + 50, plain_end[1] + 200]},
-        "output": {"frames": frames(10, "front", 200.0)},
-        "analysis": {"bed": "bed", "flow_direction": [round(HORIZONTAL[0], 9), round(HORIZONTAL[1], 9)],
-                     "plain_start": round(s_plain, 6),
-                     "profiles": {"times": [8.5, 10.0, 11.5, 12.5, 13.5, 15.0, 17.0]},
-                     "fields": {"times": [8.5, 11.5, 18.0]},
-                     "deposit_velocity": 0.5},
-        "watchdog": WATCHDOG,
-    })
+    deposition = continued(
+        "deposition",
+        "Figs 19-25: the debris flow's state at 6.5 s continued on a horizontal plane that begins at x = 200 m of "
+        "the slope, to 18 s. The head sample is the front two-thirds of the particles that have entered the plane "
+        "(paper section 5).",
+        [{"name": "bed", "points": points(slope(KINK_X) + [plain_end]), "solid_side": "right"}],
+        18.0, {"min": [-50, -200], "max": [plain_end[0] + 50, plain_end[1] + 200]},
+        {"bed": "bed", "flow_direction": [round(HORIZONTAL[0], 9), round(HORIZONTAL[1], 9)],
+         "plain_start": round(s_plain, 6),
+         "profiles": {"times": [8.5, 10.0, 11.5, 12.5, 13.5, 15.0, 17.0]},
+         "fields": {"times": [8.5, 11.5, 18.0]},
+         "deposit_velocity": 0.5},
+        frames(10, "front", 200.0))
     return {"dry_avalanche.json": flow_scene("dry_avalanche", False), "debris_flow.json": flow_scene("debris_flow", True),
             "wall_impact.json": wall_impact, "deposition.json": deposition}
 

@@ -16,6 +16,7 @@ Simulation::Simulation(ModelTerms terms, std::vector<WallSegment> segments, Part
       steps_(steps) {
   reach_ = terms_.water ? terms_.water->gap : 0.0;
   any_record_ = std::any_of(segments_.begin(), segments_.end(), [](const WallSegment& s) { return s.records; });
+  choose_force_loops();
   seg_fx_.assign(segments_.size(), 0.0);
   seg_fy_.assign(segments_.size(), 0.0);
   seg_moment_.assign(segments_.size(), 0.0);
@@ -136,6 +137,16 @@ inline SlotForce slot_force(const ContactLaw& law, ContactState& c, double overl
   return out;
 }
 
+// Rolling resistance on a slot whose contact pushes with fn (none when it does not touch): the torque on i
+// (j, if a disk, gets its opposite), booked as dissipated.
+inline double rolling_torque(const ContactLaw& law, double rolling_radius, double fn, double w_rel,
+                             double inverse_inertia, Dissipation& lost) {
+  if (!(fn > 0.0)) return 0.0;
+  const double m = rolling_resistance_torque(law.mu_r, rolling_radius, fn, w_rel, inverse_inertia, lost.dt);
+  lost.rolled(m, w_rel);
+  return m;
+}
+
 inline Dissipation dissipation_for(const ContactLaw& law, double dt, EnergyLedger& ledger, double& drag_power) {
   Dissipation d;
   d.friction = &ledger.friction;
@@ -210,25 +221,30 @@ void carry_across_joint(WallSlot* c, const WallSlot* end, const std::vector<Wall
 
 }  // namespace
 
+// The force loops are instantiated per combination of the terms they may skip (water drag, recording walls,
+// rolling resistance), so that a term a scene does not use costs nothing; the run's combination is fixed, so
+// it is chosen once here.
+void Simulation::choose_force_loops() {
+  const bool water = terms_.water.has_value();
+  const bool pair_rolling = terms_.particle_particle.law.mu_r > 0.0, wall_rolling = terms_.particle_wall.law.mu_r > 0.0;
+  static constexpr ForceLoop kPair[2][2] = {{&Simulation::pair_forces<false, false>, &Simulation::pair_forces<false, true>},
+                                            {&Simulation::pair_forces<true, false>, &Simulation::pair_forces<true, true>}};
+  static constexpr ForceLoop kWall[2][2][2] = {
+      {{&Simulation::wall_forces<false, false, false>, &Simulation::wall_forces<false, false, true>},
+       {&Simulation::wall_forces<false, true, false>, &Simulation::wall_forces<false, true, true>}},
+      {{&Simulation::wall_forces<true, false, false>, &Simulation::wall_forces<true, false, true>},
+       {&Simulation::wall_forces<true, true, false>, &Simulation::wall_forces<true, true, true>}}};
+  pair_loop_ = kPair[water][pair_rolling];
+  wall_loop_ = kWall[water][any_record_][wall_rolling];
+}
+
 void Simulation::step() {
   detector_.update(state_, terms_.dt);
   std::fill(fx_.begin(), fx_.end(), 0.0);
   std::fill(fy_.begin(), fy_.end(), 0.0);
   std::fill(torque_.begin(), torque_.end(), 0.0);
-  const bool water = terms_.water.has_value();
-  // Rolling resistance only in the loops whose class has it: a term a scene does not use costs nothing.
-  if (terms_.particle_particle.law.mu_r > 0.0) {
-    water ? pair_forces<true, true>() : pair_forces<false, true>();
-  } else {
-    water ? pair_forces<true, false>() : pair_forces<false, false>();
-  }
-  if (terms_.particle_wall.law.mu_r > 0.0) {
-    water ? (any_record_ ? wall_forces<true, true, true>() : wall_forces<true, false, true>())
-          : (any_record_ ? wall_forces<false, true, true>() : wall_forces<false, false, true>());
-  } else {
-    water ? (any_record_ ? wall_forces<true, true, false>() : wall_forces<true, false, false>())
-          : (any_record_ ? wall_forces<false, true, false>() : wall_forces<false, false, false>());
-  }
+  (this->*pair_loop_)();
+  (this->*wall_loop_)();
   terms_.damping ? integrate<true>() : integrate<false>();
   ++steps_;
 }
@@ -291,14 +307,9 @@ void Simulation::pair_forces() {
     tq[i] -= f.fs * li;
     tq[j] -= f.fs * lj;
     if constexpr (kRolling) {
-      if (f.contact_fn > 0.0) {
-        const double w_rel = w[i] - w[j];
-        const double m = rolling_resistance_torque(law.mu_r, r[i] * r[j] / touch, f.contact_fn, w_rel,
-                                                   ii[i] + ii[j], dt);
-        tq[i] += m;
-        tq[j] -= m;
-        lost.rolled(m, w_rel);
-      }
+      const double m = rolling_torque(law, r[i] * r[j] / touch, f.contact_fn, w[i] - w[j], ii[i] + ii[j], lost);
+      tq[i] += m;
+      tq[j] -= m;
     }
   }
   book(ledger_, lost, drag_power_);
@@ -373,12 +384,7 @@ void Simulation::wall_forces() {
     fy_[i] -= fyw;
     torque_[i] -= f.fs * li;
     if constexpr (kRolling) {
-      if (f.contact_fn > 0.0) {
-        const double w_rel = state_.omega[i];
-        const double m = rolling_resistance_torque(law.mu_r, ri, f.contact_fn, w_rel, state_.inv_inertia[i], dt);
-        torque_[i] += m;
-        lost.rolled(m, w_rel);
-      }
+      torque_[i] += rolling_torque(law, ri, f.contact_fn, state_.omega[i], state_.inv_inertia[i], lost);
     }
     if (kRecord && s.records) {
       seg_fx_[k] += fxw;

@@ -107,6 +107,8 @@ class Simulation {
   const std::vector<double>& segment_moment() const { return seg_moment_; }
 
  private:
+  using ForceLoop = void (Simulation::*)();
+  void choose_force_loops();
   template <bool kWater, bool kRolling>
   void pair_forces();
   template <bool kWater, bool kRecord, bool kRolling>
@@ -121,6 +123,7 @@ class Simulation {
   ModelTerms terms_;
   std::vector<WallSegment> segments_;
   bool any_record_ = false;  // some segment records forces
+  ForceLoop pair_loop_ = nullptr, wall_loop_ = nullptr;  // the instantiations of the run's terms
   ParticleState state_;
   ContactDetector detector_;
   double time_origin_;

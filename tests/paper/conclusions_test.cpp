@@ -25,6 +25,7 @@ namespace fs = std::filesystem;
 // folder p + name.
 constexpr const char* kCalibrated = "calibrated/";
 const std::vector<std::string> kSets = {"", kCalibrated};
+std::string set_name(const std::string& p) { return "set " + (p.empty() ? std::string("Table 1") : p); }
 
 // All scenes run once, sharing one cache, in one scratch folder.
 class PaperScenes : public ::testing::Test {
@@ -126,7 +127,7 @@ TEST_F(PaperScenes, EveryPaperSceneRuns) {
 // Conclusion (1): the concentration of boulders at the head is measurable particle by particle.
 TEST_F(PaperScenes, Conclusion1BoulderConcentrationIsMeasuredPerParticle) {
   for (const std::string& p : kSets) {
-    SCOPED_TRACE("set " + (p.empty() ? std::string("Table 1") : p));
+    SCOPED_TRACE(set_name(p));
     const std::string passes = slurp(*dir_ / (p + "debris_flow/passes_by_radius.csv"));
     // The five boulders (r = 1 m) form their own radius class.
     EXPECT_NE(passes.find("1.0000,1.0500,5,"), std::string::npos) << passes;
@@ -143,7 +144,7 @@ TEST_F(PaperScenes, Conclusion1BoulderConcentrationIsMeasuredPerParticle) {
 // curves overlap for the first ~2 s, Fig. 12), and scatters less; on both sets of scenes.
 TEST_F(PaperScenes, Conclusion3DebrisFlowIsSlowerAndScattersLess) {
   for (const std::string& p : kSets) {
-    SCOPED_TRACE("set " + (p.empty() ? std::string("Table 1") : p));
+    SCOPED_TRACE(set_name(p));
     const auto dry = column(p + "dry_avalanche/mean_velocity.csv", "mean_flow_velocity_m_per_s");
     const auto wet = column(p + "debris_flow/mean_velocity.csv", "mean_flow_velocity_m_per_s");
     EXPECT_NEAR(wet.at(1.0), dry.at(1.0), 0.1 * dry.at(1.0)) << "overlapping at first";
@@ -174,7 +175,7 @@ TEST_F(PaperScenes, Conclusion4DebrisFlowVelocityFieldIsSmoother) {
     // "Much less disturbance" is not quantified in the paper. Until 0.4.0 (Table 1 alone) the check was 0.8;
     // over 8 seeds Table 1 gives 0.56-0.58 and the calibrated set 0.78-0.81 (its slower dry flow scatters
     // less), so the check is 0.9, which every seed of both sets clears.
-    EXPECT_LT(wet, 0.9 * dry) << "set " << (p.empty() ? std::string("Table 1") : p);
+    EXPECT_LT(wet, 0.9 * dry) << set_name(p);
   }
 }
 
@@ -222,7 +223,7 @@ TEST_F(PaperScenes, Conclusion5HeadOverturnIsMeasuredOnTheSlopeAndThePlain) {
 // Conclusion (6): on impact, particles run up the wall and fall back.
 TEST_F(PaperScenes, Conclusion6ParticlesRunUpTheWallAndFallBack) {
   for (const std::string& p : kSets) {
-    SCOPED_TRACE("set " + (p.empty() ? std::string("Table 1") : p));
+    SCOPED_TRACE(set_name(p));
     const auto w = summary(p + "wall_impact")["walls"]["dam"];
     EXPECT_GT(w["impact_time"].get<double>(), 6.5);
     EXPECT_GT(w["max_runup_m"].get<double>(), 20.0);       // a third of the 60 m wall

@@ -67,8 +67,8 @@ inline void write_profiles_before_the_depth_fit(const fs::path& dir, const std::
 
 // A slope run: mean velocity, profiles with fits, a wall with its totals, elements and run-up,
 // passes, head radii and a summary. `speed` scales the velocities so that two runs differ.
-inline void write_slope_run(const fs::path& dir, const std::string& scene, double speed, bool with_summary = true) {
-  const std::string head = provenance(scene);
+// The mean velocity, the flow metrics and the series of a slope run, 0 to 6 s.
+inline void write_bulk_series(const fs::path& dir, const std::string& head, double speed) {
   std::string mv = head + "time_s,mean_speed_m_per_s,mean_flow_velocity_m_per_s\n";
   std::string fm = head +
                    "time_s,isolated,isolated_fraction,max_height_above_bed_m,velocity_roughness,"
@@ -86,7 +86,10 @@ inline void write_slope_run(const fs::path& dir, const std::string& scene, doubl
   write(dir / "mean_velocity.csv", mv);
   write(dir / "flow_metrics.csv", fm);
   write(dir / "series.csv", series);
+}
 
+// Velocity profiles and their fits at 1.5, 3 and 4.5 s.
+inline void write_profiles(const fs::path& dir, const std::string& head, double speed) {
   // Profiles as written since the depth is fitted: the layer's spread and whether it was fitted, and the
   // fit's depth h beside the section's top (depth_m, 0.5 m higher, so that a test can tell which is drawn).
   // t = 4.5 has no fit (empty cells, as written for too few fitted layers).
@@ -114,7 +117,10 @@ inline void write_slope_run(const fs::path& dir, const std::string& scene, doubl
   }
   write(dir / "velocity_profiles.csv", vp);
   write(dir / "profile_fits.csv", pf);
+}
 
+// Passes by radius class and the ranked radii of the head.
+inline void write_segregation(const fs::path& dir, const std::string& head, double speed) {
   std::string pass = head + "radius_lo_m,radius_hi_m,count,mean_passes\n";
   for (int k = 0; k < 8; ++k) {
     pass += fmt("%.4f,%.4f,", 0.15 + 0.05 * k, 0.2 + 0.05 * k) + std::to_string(200 - 20 * k) +
@@ -129,7 +135,10 @@ inline void write_slope_run(const fs::path& dir, const std::string& scene, doubl
           (rank == 20 ? std::string() : fmt("%.4f", 0.5 - 0.01 * rank + 0.01 * ((rank * 3) % 5))) + "\n";
   }
   write(dir / "head_radii.csv", hr);
+}
 
+// The head's overturning, one row per 0.1 s.
+inline void write_head_overturn(const fs::path& dir, const std::string& head, double speed) {
   // The head turns forward, then backward; it lays down a grain every row and lifts one every other row.
   std::string ho = head + "time_s,head_count,head_velocity_m_per_s,forward_rotation,shear_rate_per_s,laid_down,"
                           "lifted,through_down,through_up\n";
@@ -138,8 +147,11 @@ inline void write_slope_run(const fs::path& dir, const std::string& scene, doubl
           std::to_string(k / 2) + "," + std::to_string(k / 4) + "," + std::to_string(k / 8) + "\n";
   }
   write(dir / "head_overturn.csv", ho);
+}
 
-  const std::string wall_head = provenance(scene).substr(0, provenance(scene).size() - 1) + ", wall dam\n";
+// A wall probe named dam: totals, elements and run-up from 2 to 6 s.
+inline void write_wall_probe(const fs::path& dir, const std::string& head, double speed) {
+  const std::string wall_head = head.substr(0, head.size() - 1) + ", wall dam\n";
   std::string totals = wall_head +
                        "time_s,normal_force_mean_N_per_m,normal_force_peak_N_per_m,moment_mean_Nm_per_m,"
                        "moment_peak_Nm_per_m\n";
@@ -155,26 +167,37 @@ inline void write_slope_run(const fs::path& dir, const std::string& scene, doubl
   write(dir / "wall_dam.csv", totals);
   write(dir / "wall_dam_elements.csv", elements);
   write(dir / "wall_dam_runup.csv", runup);
+}
 
-  if (with_summary) {
-    write(dir / "summary.json",
-          "{\"analysis\": {\"mean_flow_velocity_end_m_per_s\": 10.0,\n"
-          " \"profiles\": [{\"time\": 1.5, \"depth_m\": 5.5, \"surface_velocity_m_per_s\": 4.5}],\n"
-          " \"segregation\": {\"head_count\": 20,\n"
-          "   \"initial\": {\"intercept_m\": 0.2873, \"mean_radius_m\": 0.3, \"slope_m_per_rank\": 0.0007},\n"
-          "   \"final\": {\"intercept_m\": " +
-              fmt("%.6g", 0.45 + 0.01 * speed) +
-              ", \"mean_radius_m\": 0.4, \"slope_m_per_rank\": -0.009}},\n"
-              " \"head_overturn\": {\"caterpillar_index\": 0.3333333333, \"through_index\": 0.3333333333},\n"
-              " \"wall_design_estimates\": {\"dam\": {\"alpha\": 1.0, \"design_force_N_per_m\": 3500000.0,\n"
-              "   \"upstream_velocity_m_per_s\": 12.0, \"upstream_depth_m\": 2.5, \"solid_fraction\": 0.35,\n"
-              "   \"peak_to_design\": 4.0, \"mean_after_impact_to_design\": 1.5, \"time\": 3.5,\n"
-              "   \"formula\": \"F = alpha rho v^2 h per unit width\"}}},\n"
-              " \"scene\": {\"file\": \"scenes/" +
-              scene + ".json\", \"hash\": \"0123456789abcdef\", \"name\": \"" + scene +
-              "\"},\n"
-              " \"program\": \"debrisbox\", \"version\": \"0.1.0\"}\n");
-  }
+// The summary.json of a slope run with a wall probe.
+inline void write_slope_summary(const fs::path& dir, const std::string& scene, double speed) {
+  write(dir / "summary.json",
+        "{\"analysis\": {\"mean_flow_velocity_end_m_per_s\": 10.0,\n"
+        " \"profiles\": [{\"time\": 1.5, \"depth_m\": 5.5, \"surface_velocity_m_per_s\": 4.5}],\n"
+        " \"segregation\": {\"head_count\": 20,\n"
+        "   \"initial\": {\"intercept_m\": 0.2873, \"mean_radius_m\": 0.3, \"slope_m_per_rank\": 0.0007},\n"
+        "   \"final\": {\"intercept_m\": " +
+            fmt("%.6g", 0.45 + 0.01 * speed) +
+            ", \"mean_radius_m\": 0.4, \"slope_m_per_rank\": -0.009}},\n"
+            " \"head_overturn\": {\"caterpillar_index\": 0.3333333333, \"through_index\": 0.3333333333},\n"
+            " \"wall_design_estimates\": {\"dam\": {\"alpha\": 1.0, \"design_force_N_per_m\": 3500000.0,\n"
+            "   \"upstream_velocity_m_per_s\": 12.0, \"upstream_depth_m\": 2.5, \"solid_fraction\": 0.35,\n"
+            "   \"peak_to_design\": 4.0, \"mean_after_impact_to_design\": 1.5, \"time\": 3.5,\n"
+            "   \"formula\": \"F = alpha rho v^2 h per unit width\"}}},\n"
+            " \"scene\": {\"file\": \"scenes/" +
+            scene + ".json\", \"hash\": \"0123456789abcdef\", \"name\": \"" + scene +
+            "\"},\n"
+            " \"program\": \"debrisbox\", \"version\": \"0.1.0\"}\n");
+}
+
+inline void write_slope_run(const fs::path& dir, const std::string& scene, double speed, bool with_summary = true) {
+  const std::string head = provenance(scene);
+  write_bulk_series(dir, head, speed);
+  write_profiles(dir, head, speed);
+  write_segregation(dir, head, speed);
+  write_head_overturn(dir, head, speed);
+  write_wall_probe(dir, head, speed);
+  if (with_summary) write_slope_summary(dir, scene, speed);
 }
 
 // The deposition: mean velocity with the head sample (zero until the head reaches the sampling
