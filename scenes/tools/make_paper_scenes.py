@@ -156,8 +156,9 @@ def variant_note(v):
     return (" Calibrated variant (README, 'Calibration'): " + "; ".join(parts) + ".") if parts else ""
 
 
-def flow_scenes(v, compaction_ref):
-    """The four flow scenes of variant `v` (TABLE1, CALIBRATED or one of the study's), name -> scene."""
+def flow_scenes(v, compaction_ref, prefix=""):
+    """The four flow scenes of variant `v` (TABLE1, CALIBRATED or one of the study's), file name -> scene.
+    `prefix` goes before each scene's name (so its default output folder, out/<name>), not its file's."""
     slope = lambda stop_at=SLOPE_LENGTH: rough_slope(stop_at, v["bump_height"], v["bump_spacing"])
     law = {"particle_particle": with_rolling(dict(TABLE1_PP, mu=v.get("grain_mu", TABLE1["grain_mu"])),
                                              v["rolling_resistance"]),
@@ -173,7 +174,7 @@ def flow_scenes(v, compaction_ref):
 
     def flow_scene(name, wet):
         s = {
-            "name": name,
+            "name": prefix + name,
             "description": ("Fig. 4(a): debris flow, the compacted assembly released on the rough 30-degree slope "
                             "with the water drag of eqs. 3-4 (Table 1, CD by radius class)." if wet else
                             "Fig. 4(b): dry rock avalanche, the compacted assembly released on the rough 30-degree "
@@ -197,7 +198,7 @@ def flow_scenes(v, compaction_ref):
     def continued(name, description, walls, end, domain, analysis, frames_settings):
         """A scene that continues the debris flow's state at 6.5 s (the wall impact, the deposition)."""
         return common({
-            "name": name,
+            "name": prefix + name,
             "description": description + note,
             "start": {"from": "debris_flow.json", "at": 6.5},
             "gravity": GRAVITY_SLOPE,
@@ -248,10 +249,10 @@ def flow_scenes(v, compaction_ref):
             "wall_impact.json": wall_impact, "deposition.json": deposition}
 
 
-def write_variant(v, out):
+def write_variant(v, out, prefix=""):
     os.makedirs(out, exist_ok=True)
     compaction_ref = os.path.relpath(os.path.join(SCENES, "compaction.json"), out)
-    for name, scene in flow_scenes(v, compaction_ref).items():
+    for name, scene in flow_scenes(v, compaction_ref, prefix).items():
         write(os.path.join(out, name), scene)
 
 
@@ -275,4 +276,5 @@ if __name__ == "__main__":
         write(os.path.join(SCENES, "compaction.json"), compaction)
         for name, scene in flow_scenes(TABLE1, "compaction.json").items():
             write(os.path.join(SCENES, name), scene)
-        write_variant(CALIBRATED, os.path.join(SCENES, "calibrated"))
+        # Named calibrated_*, so that their runs go to out/calibrated_<scene> beside the Table 1 runs' out/<scene>.
+        write_variant(CALIBRATED, os.path.join(SCENES, "calibrated"), "calibrated_")
