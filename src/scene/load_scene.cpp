@@ -17,6 +17,7 @@
 
 #include "scene/json_reader.h"
 #include "scene/list_overlap.h"
+#include "scene/read_contact.h"
 #include "scene/scene_json.h"
 #include "scene/scene_error.h"
 
@@ -115,52 +116,8 @@ std::vector<double> increasing_times(const JsonReader& o, std::string_view key) 
 
 // ---- blocks ------------------------------------------------------------------------------------
 
-// One interaction class block (particle_particle or particle_wall) of `contact`.
-JsonReader class_object(const JsonReader& contact, std::string_view key) {
-  return contact.object(key, {"kn", "ks", "mu", "eta_n", "eta_s", "restitution", "rolling_resistance"},
-                        "an interaction class {\"kn\", \"ks\", \"mu\", and \"eta_n\" + \"eta_s\" or \"restitution\"}");
-}
-constexpr const char* kClassWhat = "an interaction class {\"kn\", \"ks\", \"mu\", ...}";
-
-InteractionClass read_class(const JsonReader& c) {
-  InteractionClass ic;
-  ic.kn = c.number("kn", NumberRule::positive(), "N/m");
-  ic.ks = c.number("ks", NumberRule::non_negative(), "N/m");
-  ic.mu = c.number("mu", NumberRule::non_negative());
-  // The lever of the resisting torque as a fraction of the rolling radius: above 1 it would reach past the disk.
-  ic.rolling_resistance = c.number_or("rolling_resistance", 0.0, NumberRule::interval(0.0, false, 1.0, false));
-  const bool coefficients = c.has("eta_n") || c.has("eta_s");
-  const bool restitution = c.has("restitution");
-  const std::string choose = std::string("exactly one damping model: either \"eta_n\" and \"eta_s\" (dashpot coefficients, ") +
-                             kNs + ") or \"restitution\" (in (0, 1])";
-  if (coefficients && restitution) {
-    c.fail(choose + "; remove one of them", "both \"eta_n\"/\"eta_s\" and \"restitution\"");
-  }
-  if (!coefficients && !restitution) c.fail(choose, "neither");
-  if (restitution) {
-    ic.damping = InteractionClass::Damping::restitution;
-    ic.restitution = c.number("restitution", NumberRule::interval(0.0, true, 1.0, false));
-  } else {
-    ic.damping = InteractionClass::Damping::coefficients;
-    ic.eta_n = c.number("eta_n", NumberRule::non_negative(), kNs);
-    ic.eta_s = c.number("eta_s", NumberRule::non_negative(), kNs);
-  }
-  return ic;
-}
-
-json class_json(const InteractionClass& ic) {
-  json j = {{"kn", ic.kn}, {"ks", ic.ks}, {"mu", ic.mu}, {"rolling_resistance", ic.rolling_resistance}};
-  if (ic.damping == InteractionClass::Damping::restitution) {
-    j["restitution"] = ic.restitution;
-  } else {
-    j["eta_n"] = ic.eta_n;
-    j["eta_s"] = ic.eta_s;
-  }
-  return j;
-}
-
-ParticleSpec read_particle(JsonReader& e) {
-  e.expect_object({"position", "radius", "velocity", "angular_velocity", "fixed"},
+ParticleSpec read_particle(JsonReader& e, const std::vector<std::string>& materials) {
+  e.expect_object({"position", "radius", "velocity", "angular_velocity", "fixed", "material"},
                   "a particle {\"position\": [x, y], \"radius\": r, ...}");
   ParticleSpec p;
   p.position = e.vec2("position", point_rule(), "m");
@@ -168,10 +125,11 @@ ParticleSpec read_particle(JsonReader& e) {
   p.velocity = e.vec2_or("velocity", {0.0, 0.0}, speed_rule(), "m/s");
   p.angular_velocity = e.number_or("angular_velocity", 0.0, NumberRule::any(), "rad/s");
   p.fixed = e.boolean_or("fixed", false);
+  p.material = read_material(e, materials);
   return p;
 }
 
-LogNormalGenerator read_generator(const JsonReader& g) {
+LogNormalGenerator read_generator(const JsonReader& g, const std::vector<std::string>& materials) {
   LogNormalGenerator gen;
   const JsonReader region = g.object("region", {"min", "max"}, "a region {\"min\": [x, y], \"max\": [x, y]}");
   gen.region_min = region.vec2("min", point_rule(), "m");
@@ -190,10 +148,12 @@ LogNormalGenerator read_generator(const JsonReader& g) {
   gen.seed = g.uint64_or("seed", LogNormalGenerator{}.seed);
   gen.velocity = g.vec2_or("velocity", {0.0, 0.0}, speed_rule(), "m/s");
   if (g.has("boulders")) {
-    const JsonReader b = g.object("boulders", {"count", "radius"}, "boulders {\"count\": n, \"radius\": r}");
+    const JsonReader b = g.object("boulders", {"count", "radius", "material"}, "boulders {\"count\": n, \"radius\": r}");
     gen.boulder_count = static_cast<int>(b.integer("count", IntRule::int_at_least(0)));
     gen.boulder_radius = b.number("radius", radius_rule(), "m");
+    gen.boulder_material = read_material(b, materials);
   }
+  gen.material = read_material(g, materials);
   return gen;
 }
 
@@ -209,8 +169,8 @@ Wall::Solid read_solid_side(const JsonReader& w) {
          "(leave it out for a thin wall)");
 }
 
-Wall read_wall(JsonReader& w) {
-  w.expect_object({"name", "points", "closed", "record_forces", "element_length", "solid_side"},
+Wall read_wall(JsonReader& w, const std::vector<std::string>& materials) {
+  w.expect_object({"name", "points", "closed", "record_forces", "element_length", "solid_side", "material"},
                   "a wall {\"name\": ..., \"points\": [[x, y], ...], ...}");
   Wall wall;
   wall.name = w.string("name", true);
@@ -237,6 +197,7 @@ Wall read_wall(JsonReader& w) {
   wall.record_forces = w.boolean_or("record_forces", false);
   wall.element_length = w.number_or("element_length", Wall{}.element_length, NumberRule::positive(), "m");
   wall.solid_side = read_solid_side(w);
+  wall.material = read_material(w, materials);
   return wall;
 }
 
@@ -392,13 +353,13 @@ void read_particles(const JsonReader& r, Scene& s) {
   if (!p.has("list") && !p.has("generator")) {
     p.fail("at least one of \"list\" (explicit disks) or \"generator\" (log-normal radii)");
   }
-  for (JsonReader& e : p.array_or_empty("list")) s.particles.list.push_back(read_particle(e));
+  for (JsonReader& e : p.array_or_empty("list")) s.particles.list.push_back(read_particle(e, s.materials));
   if (p.has("generator")) {
     const JsonReader g = p.object("generator",
                                   {"region", "count", "median_radius", "sigma", "min_radius", "max_radius", "seed",
-                                   "velocity", "boulders"},
+                                   "velocity", "boulders", "material"},
                                   "a generator {\"region\", \"count\", \"median_radius\", \"sigma\", ...}");
-    s.particles.generator = read_generator(g);
+    s.particles.generator = read_generator(g, s.materials);
   }
   s.particles.overlaps = read_overlap_policy(p);
   s.particles.perturbation = read_perturbation(p);
@@ -440,14 +401,14 @@ void check_wall_elements(const JsonReader& w, const Wall& wall, double& total) {
               " elements, " + format_number(total) + " in the scene up to it)");
 }
 
-std::vector<Wall> read_geometry(const JsonReader& r) {
+std::vector<Wall> read_geometry(const JsonReader& r, const std::vector<std::string>& materials) {
   const JsonReader g = r.object_or_empty("geometry", {"walls"});
   std::vector<Wall> out;
   std::map<std::string, std::size_t> names;
   auto walls = g.array_or_empty("walls");
   double elements = 0.0;
   for (std::size_t i = 0; i < walls.size(); ++i) {
-    Wall wall = read_wall(walls[i]);
+    Wall wall = read_wall(walls[i], materials);
     check_wall_elements(walls[i], wall, elements);
     const auto [it, inserted] = names.emplace(wall.name, i);
     if (!inserted) {
@@ -458,20 +419,6 @@ std::vector<Wall> read_geometry(const JsonReader& r) {
     out.push_back(std::move(wall));
   }
   return out;
-}
-
-void read_contact(const JsonReader& r, Scene& s) {
-  const JsonReader c = r.object("contact", {"particle_particle", "particle_wall"},
-                                "an object {\"particle_particle\": ..., \"particle_wall\": ...}");
-  s.particle_particle = read_class(class_object(c, "particle_particle"));
-  if (c.has("particle_wall")) {
-    s.particle_wall = read_class(class_object(c, "particle_wall"));
-  } else if (!s.walls.empty()) {
-    c.fail_missing("particle_wall", std::string(kClassWhat) + " (required because the scene has walls)");
-  } else {
-    s.particle_wall = s.particle_particle;
-    c.set_output("particle_wall", class_json(s.particle_wall));
-  }
 }
 
 GlobalDamping read_damping(const JsonReader& d) {
@@ -682,8 +629,10 @@ Scene build_scene(const json& root, const std::string& file) {
                    "damping", "time", "start", "stop", "domain", "watchdog", "output", "analysis"},
                   "a JSON object at the top level");
   read_identity(r, file, s);
+  // Ahead of the particles and walls that name them (read_contact reads them again, into the effective JSON).
+  s.materials = read_material_names(root, file);
   read_particles(r, s);
-  s.walls = read_geometry(r);
+  s.walls = read_geometry(r, s.materials);
   read_contact(r, s);
   if (r.has("water")) {
     s.water = read_water(r.object("water", {"density", "drag_coefficients", "gap"},

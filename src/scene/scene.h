@@ -13,6 +13,10 @@
 
 namespace debrisbox {
 
+// A material as particles, walls and contact pairs name it: 1 + its index in Scene::materials (the scene's
+// contact.materials), 0 for none (the contact's default class, contact.particle_particle or particle_wall).
+using MaterialRow = std::uint8_t;
+
 // One disk given explicitly (scene `particles.list[k]`).
 struct ParticleSpec {
   Vec2d position;          // m
@@ -20,6 +24,7 @@ struct ParticleSpec {
   Vec2d velocity;          // m/s
   double angular_velocity = 0.0;  // rad/s, counter-clockwise positive
   bool fixed = false;      // immobile disk (e.g. a rough bed built of disks)
+  MaterialRow material = 0;
 };
 
 // Seeded log-normal radii, ln r ~ N(ln median, sigma^2), redrawn outside [min_radius, max_radius],
@@ -36,6 +41,8 @@ struct LogNormalGenerator {
   int boulder_count = 0;
   double boulder_radius = 0.0;  // m
   Vec2d velocity;          // m/s, given to every generated disk
+  MaterialRow material = 0;          // of the log-normal disks
+  MaterialRow boulder_material = 0;  // of the boulders
 };
 
 // What the loader does with listed disks that overlap (scene `particles.overlaps`): refuse them (the default),
@@ -71,6 +78,7 @@ struct Wall {
   // back a disk whose centre got behind its face, as a thick wall would, instead of letting it through.
   enum class Solid { none, left, right };
   Solid solid_side = Solid::none;
+  MaterialRow material = 0;
 };
 
 // Elements an edge of `length` m splits into: max(1, ceil(length / element_length - 1e-9)), in double so that
@@ -91,6 +99,14 @@ struct InteractionClass {
   double eta_n = 0.0;  // N·s/m, when damping == coefficients
   double eta_s = 0.0;  // N·s/m, when damping == coefficients
   double restitution = 0.0;  // (0, 1], when damping == restitution
+};
+
+// The law between two materials (scene `contact.pairs[k]`), in place of the default class for the contacts
+// they join: particles of materials a and b, and a particle of one against a wall of the other. Order does not
+// matter; a == b is the law among particles of one material.
+struct MaterialPair {
+  MaterialRow a = 0, b = 0;  // both > 0
+  InteractionClass law;
 };
 
 // Drag coefficient for radii below `below_radius` (the last class has below_radius = +inf).
@@ -201,6 +217,8 @@ struct Scene {
   std::vector<Wall> walls;
   InteractionClass particle_particle;
   InteractionClass particle_wall;
+  std::vector<std::string> materials;  // contact.materials: the names MaterialRow 1, 2, ... stand for
+  std::vector<MaterialPair> pairs;     // contact.pairs, in file order, no two joining the same materials
   std::optional<Water> water;
   std::optional<GlobalDamping> damping;
   TimeSettings time;
