@@ -78,6 +78,7 @@ std::string scaled_class_json(const InteractionClass& c, double kn_factor) {
   j["kn"] = c.kn * kn_factor;
   j["ks"] = c.ks * kn_factor;
   j["mu"] = c.mu;
+  if (c.rolling_resistance > 0.0) j["rolling_resistance"] = c.rolling_resistance;  // a torque per fn: unscaled
   if (c.damping == InteractionClass::Damping::coefficients) {
     j["eta_n"] = c.eta_n * std::sqrt(kn_factor);
     j["eta_s"] = c.eta_s * std::sqrt(kn_factor);

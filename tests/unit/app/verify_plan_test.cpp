@@ -38,6 +38,9 @@ TEST(VerifyPlan, KnIsScaledWithItsDashpotsSoThatTheDampingRatioStays) {
   const nlohmann::json e = nlohmann::json::parse(scaled_class_json(c, 0.25));
   EXPECT_DOUBLE_EQ(e["restitution"].get<double>(), 0.05);
   EXPECT_FALSE(e.contains("eta_n"));
+  EXPECT_FALSE(e.contains("rolling_resistance")) << "absent stays absent";
+  c.rolling_resistance = 0.1;  // a torque per unit normal force: kept as it is
+  EXPECT_DOUBLE_EQ(nlohmann::json::parse(scaled_class_json(c, 0.25))["rolling_resistance"].get<double>(), 0.1);
 }
 
 TEST(VerifyPlan, VariantsOfAScene) {
