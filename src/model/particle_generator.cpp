@@ -273,8 +273,9 @@ std::optional<Vec2d> try_place(const OccupancyGrid& grid, const LogNormalGenerat
   return std::nullopt;
 }
 
-ParticleSpec make_spec(const LogNormalGenerator& g, const Disk& d) {
+ParticleSpec make_spec(const LogNormalGenerator& g, const Disk& d, bool boulder) {
   ParticleSpec spec;
+  spec.material = boulder ? g.boulder_material : g.material;
   spec.position = d.centre;
   spec.radius = d.radius;
   spec.velocity = g.velocity;
@@ -319,11 +320,12 @@ std::vector<ParticleSpec> generate_particles(const LogNormalGenerator& g,
 
   std::vector<ParticleSpec> specs;
   specs.reserve(radii.size());
+  const auto boulders = static_cast<std::size_t>(std::max(0, g.boulder_count));  // first in placement order
   for (double radius : radii) {
     const std::optional<Vec2d> centre = try_place(grid, g, radius, random);
     if (!centre) throw_region_full(g, radii, specs.size(), scene_file);
     grid.add_disk(Disk{*centre, radius});
-    specs.push_back(make_spec(g, Disk{*centre, radius}));
+    specs.push_back(make_spec(g, Disk{*centre, radius}, specs.size() < boulders));
   }
   sort_bottom_up(specs);
   return specs;

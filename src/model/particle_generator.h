@@ -14,7 +14,8 @@ namespace debrisbox {
 //
 // The output depends only on the inputs (std::mt19937_64 seeded with g.seed and hand-written
 // uniform/normal transforms, so no implementation-defined std distributions), and is sorted
-// bottom-up (by y, then x) so particle ids follow height. Every disk gets g.velocity.
+// bottom-up (by y, then x) so particle ids follow height. Every disk gets g.velocity, and g.material
+// (boulders g.boulder_material).
 //
 // Throws SceneError (file `scene_file`, path under "/particles/generator") when the region is
 // degenerate, a disk is larger than the region, the clip range rejects practically every draw,

@@ -19,6 +19,10 @@ struct ParticleState {
   std::vector<double> inv_inertia; // 1/(kg m^2), 0 for fixed disks
   std::vector<std::uint8_t> fixed; // 1: immobile disk
   std::vector<std::uint8_t> alive; // 0: removed (left the domain)
+  // Its material's row in the material table of the scene being run (scene.h: MaterialRow; 0: none). Like the
+  // radius it never changes, but it is not in checkpoints: a chain's particles carry the materials its root
+  // gave them, which ScenePlan translates into each scene's rows (app/scene_plan.h).
+  std::vector<std::uint8_t> material;
 
   std::size_t size() const { return x.size(); }
 
@@ -28,6 +32,7 @@ struct ParticleState {
     }
     fixed.resize(n, 0);
     alive.resize(n, 1);
+    material.resize(n, 0);
   }
 
   // Sets mass and inverse mass/inertia of disk i from its radius (unit thickness, I = m r^2 / 2).

@@ -23,6 +23,7 @@ ParticleState initial_state(const Scene& scene) {
     s.omega[i] = p.angular_velocity;
     s.radius[i] = p.radius;
     s.fixed[i] = p.fixed ? 1 : 0;
+    s.material[i] = p.material;
     if (p.fixed) s.vx[i] = s.vy[i] = s.omega[i] = 0.0;
     s.set_mass_properties(i, scene.density);
   }

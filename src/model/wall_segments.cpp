@@ -57,6 +57,7 @@ std::vector<WallSegment> build_wall_segments(const std::vector<Wall>& walls) {
         s.uy = (ey - s.ay) / s.length;
         s.wall = static_cast<std::int32_t>(w);
         s.records = wall.record_forces;
+        s.material = wall.material;
         s.open = wall.solid_side == Wall::Solid::right ? 1 : wall.solid_side == Wall::Solid::left ? -1 : 0;
         out.push_back(s);
       }

@@ -19,6 +19,7 @@ struct WallSegment {
   bool records = false;   // its wall records forces (a wall probe): the step keeps its force and moment
   // +1: disks belong on its left (from start to end), the right is solid; -1: the other way; 0: a thin wall.
   std::int8_t open = 0;
+  MaterialRow material = 0;  // its wall's (scene.h): with a disk's, it picks their contact's law
 
   double bx() const { return ax + ux * length; }
   double by() const { return ay + uy * length; }

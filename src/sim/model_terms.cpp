@@ -30,12 +30,38 @@ double class_zeta(const InteractionLaw& l, double m) {
   return l.eta_n / (2.0 * std::sqrt(m * l.law.kn));
 }
 
+// The two tables of a scene with pairs: the defaults everywhere, then each pair's law at (a, b) and (b, a).
+MaterialLaws material_laws(const Scene& scene, const ModelTerms& t) {
+  MaterialLaws m;
+  if (scene.pairs.empty()) return m;
+  m.rows = 1 + scene.materials.size();
+  m.particle_particle.assign(m.rows * m.rows, t.particle_particle);
+  m.particle_wall.assign(m.rows * m.rows, t.particle_wall);
+  for (std::size_t k = 0; k < scene.pairs.size(); ++k) {
+    const std::size_t a = scene.pairs[k].a, b = scene.pairs[k].b;
+    for (std::vector<InteractionLaw>* table : {&m.particle_particle, &m.particle_wall}) {
+      (*table)[a * m.rows + b] = t.pairs[k];
+      (*table)[b * m.rows + a] = t.pairs[k];
+    }
+  }
+  return m;
+}
+
+bool any_rolling(const InteractionLaw& fallback, const std::vector<InteractionLaw>& table) {
+  if (table.empty()) return fallback.law.mu_r > 0.0;
+  return std::any_of(table.begin(), table.end(), [](const InteractionLaw& l) { return l.law.mu_r > 0.0; });
+}
+
 }  // namespace
 
 ModelTerms ModelTerms::from_scene(const Scene& scene) {
   ModelTerms t;
   t.particle_particle = make_law(scene.particle_particle);
   t.particle_wall = make_law(scene.particle_wall);
+  for (const MaterialPair& p : scene.pairs) t.pairs.push_back(make_law(p.law));
+  t.materials = material_laws(scene, t);
+  t.particle_rolling = any_rolling(t.particle_particle, t.materials.particle_particle);
+  t.wall_rolling = any_rolling(t.particle_wall, t.materials.particle_wall);
   t.water = scene.water;
   t.damping = scene.damping;
   t.gravity = scene.gravity;
@@ -61,6 +87,10 @@ StepLimit step_limit(const ModelTerms& terms, double m_min) {
   s.k_max = std::max({terms.particle_particle.law.kn, terms.particle_particle.law.ks,
                       terms.particle_wall.law.kn, terms.particle_wall.law.ks});
   s.zeta_max = std::max(class_zeta(terms.particle_particle, m_min), class_zeta(terms.particle_wall, m_min));
+  for (const InteractionLaw& p : terms.pairs) {
+    s.k_max = std::max({s.k_max, p.law.kn, p.law.ks});
+    s.zeta_max = std::max(s.zeta_max, class_zeta(p, m_min));
+  }
   // Central differences on a damped oscillator are stable for omega dt <= 2 (sqrt(1 + zeta^2) - zeta).
   const double z = s.zeta_max;
   s.critical = 2.0 * std::sqrt(m_min / s.k_max) * (std::sqrt(1.0 + z * z) - z);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace debrisbox {
 
@@ -11,7 +13,7 @@ Simulation::Simulation(ModelTerms terms, std::vector<WallSegment> segments, Part
       segments_(std::move(segments)),
       state_(std::move(state)),
       detector_(segments_, terms_.water ? terms_.water->gap : 0.0,
-                [this](PairSlot& p) { init_pair(p); }, [this](WallSlot& w) { init_wall(w); }),
+                pair_initialiser(), wall_initialiser()),
       time_origin_(time_origin),
       steps_(steps) {
   reach_ = terms_.water ? terms_.water->gap : 0.0;
@@ -29,6 +31,15 @@ Simulation::Simulation(ModelTerms terms, std::vector<WallSegment> segments, Part
   fx_.assign(state_.size(), 0.0);
   fy_.assign(state_.size(), 0.0);
   torque_.assign(state_.size(), 0.0);
+  // A state built by hand without materials has none; one whose materials were lost on the way (a checkpoint's,
+  // which does not hold them) must not silently take the default laws.
+  if (state_.material.size() != state_.size()) {
+    if (terms_.has_pairs() && !state_.material.empty()) {
+      throw std::invalid_argument("Simulation: " + std::to_string(state_.material.size()) + " particle materials for " +
+                                  std::to_string(state_.size()) + " particles");
+    }
+    state_.material.assign(state_.size(), 0);
+  }
   detector_.insert_particles(state_);
 }
 
@@ -51,18 +62,34 @@ ContactState begun_contact(const InteractionLaw& l, double m_eff, double half_dr
 
 }  // namespace
 
+// The law of a contact that begins is found from its disks' (and wall's) materials only in a scene with pairs;
+// without, it is the class's, with no look-up: a term a scene does not use costs nothing.
+template <bool kPairs>
 void Simulation::init_pair(PairSlot& p) const {
   const auto i = static_cast<std::size_t>(p.i), j = static_cast<std::size_t>(p.j);
   const double mi = state_.mass[i], mj = state_.mass[j];
   // A fixed disk acts as infinitely heavy: m_eff is then the mobile disk's mass.
   const double m_eff = state_.fixed[i] ? mj : state_.fixed[j] ? mi : mi * mj / (mi + mj);
-  p.contact = begun_contact(terms_.particle_particle, m_eff,
-                            terms_.half_drag_factor(std::min(state_.radius[i], state_.radius[j])));
+  const InteractionLaw& law = kPairs ? terms_.pair_law(state_.material[i], state_.material[j]) : terms_.particle_particle;
+  p.contact = begun_contact(law, m_eff, terms_.half_drag_factor(std::min(state_.radius[i], state_.radius[j])));
 }
 
+template <bool kPairs>
 void Simulation::init_wall(WallSlot& w) const {
   const auto i = static_cast<std::size_t>(w.i);
-  w.contact = begun_contact(terms_.particle_wall, state_.mass[i], terms_.half_drag_factor(state_.radius[i]));
+  const InteractionLaw& law =
+      kPairs ? terms_.wall_law(state_.material[i], segments_[static_cast<std::size_t>(w.seg)].material) : terms_.particle_wall;
+  w.contact = begun_contact(law, state_.mass[i], terms_.half_drag_factor(state_.radius[i]));
+}
+
+ContactDetector::PairInit Simulation::pair_initialiser() {
+  if (terms_.has_pairs()) return [this](PairSlot& p) { init_pair<true>(p); };
+  return [this](PairSlot& p) { init_pair<false>(p); };
+}
+
+ContactDetector::WallInit Simulation::wall_initialiser() {
+  if (terms_.has_pairs()) return [this](WallSlot& w) { init_wall<true>(w); };
+  return [this](WallSlot& w) { init_wall<false>(w); };
 }
 
 namespace {
@@ -81,7 +108,7 @@ struct Dissipation {
   double* friction = nullptr;             // J/m
   double* drag_power = nullptr;           // W/m
   double* rolling = nullptr;              // J/m
-  double half_ks = 0.0;                   // ks / 2 of the loop's interaction class
+  double half_ks = 0.0;                   // ks / 2 of the contact's law: its class's, or with pairs set per contact
   double dt = 0.0;
 
   // The clip: the spring energy the no-tension clip drops (the spring force at vn did no work), and the
@@ -208,6 +235,21 @@ void carry_across_joint(WallSlot* c, const WallSlot* end, const std::vector<Wall
   }
 }
 
+// Calls f.template operator()<flags...>() with run-time flags as template arguments: one instantiation of a
+// force loop for each combination of the terms it compiles out.
+template <bool... kSet, class F>
+void with_flags(F&& f) {
+  f.template operator()<kSet...>();
+}
+template <bool... kSet, class F, class... Flags>
+void with_flags(F&& f, bool flag, Flags... rest) {
+  if (flag) {
+    with_flags<kSet..., true>(f, rest...);
+  } else {
+    with_flags<kSet..., false>(f, rest...);
+  }
+}
+
 }  // namespace
 
 void Simulation::step() {
@@ -215,30 +257,28 @@ void Simulation::step() {
   std::fill(fx_.begin(), fx_.end(), 0.0);
   std::fill(fy_.begin(), fy_.end(), 0.0);
   std::fill(torque_.begin(), torque_.end(), 0.0);
-  const bool water = terms_.water.has_value();
-  // Rolling resistance only in the loops whose class has it: a term a scene does not use costs nothing.
-  if (terms_.particle_particle.law.mu_r > 0.0) {
-    water ? pair_forces<true, true>() : pair_forces<false, true>();
-  } else {
-    water ? pair_forces<true, false>() : pair_forces<false, false>();
-  }
-  if (terms_.particle_wall.law.mu_r > 0.0) {
-    water ? (any_record_ ? wall_forces<true, true, true>() : wall_forces<true, false, true>())
-          : (any_record_ ? wall_forces<false, true, true>() : wall_forces<false, false, true>());
-  } else {
-    water ? (any_record_ ? wall_forces<true, true, false>() : wall_forces<true, false, false>())
-          : (any_record_ ? wall_forces<false, true, false>() : wall_forces<false, false, false>());
-  }
+  // Each term is compiled out of the loops of the scenes that do not use it, so that it costs them nothing: the
+  // drag, rolling resistance (only in the loops some law of which has it), the wall probes, and the law looked
+  // up per contact from the materials (only with pairs).
+  const bool water = terms_.water.has_value(), pairs = terms_.has_pairs();
+  with_flags([this]<bool kWater, bool kRolling, bool kPairs>() { this->template pair_forces<kWater, kRolling, kPairs>(); },
+             water, terms_.particle_rolling, pairs);
+  with_flags([this]<bool kWater, bool kRecord, bool kRolling, bool kPairs>() {
+    this->template wall_forces<kWater, kRecord, kRolling, kPairs>();
+  }, water, any_record_, terms_.wall_rolling, pairs);
   terms_.damping ? integrate<true>() : integrate<false>();
   ++steps_;
 }
 
-template <bool kWater, bool kRolling>
+template <bool kWater, bool kRolling, bool kPairs>
 void Simulation::pair_forces() {
   const double dt = terms_.dt;
   const double reach = reach_;
   const double watched = watched_ratio_;
-  const ContactLaw& law = terms_.particle_particle.law;
+  const ContactLaw& class_law = terms_.particle_particle.law;  // every contact's, in a scene without pairs
+  [[maybe_unused]] const InteractionLaw* laws = terms_.materials.particle_particle.data();
+  [[maybe_unused]] const std::size_t rows = terms_.materials.rows;
+  [[maybe_unused]] const std::uint8_t* mat = state_.material.data();
   const double* x = state_.x.data();
   const double* y = state_.y.data();
   const double* vx = state_.vx.data();
@@ -250,7 +290,7 @@ void Simulation::pair_forces() {
   double* fx = fx_.data();
   double* fy = fy_.data();
   double* tq = torque_.data();
-  Dissipation lost = dissipation_for(law, dt, ledger_, drag_power_);
+  Dissipation lost = dissipation_for(class_law, dt, ledger_, drag_power_);
   for (PairSlot& c : detector_.pairs()) {
     const auto i = static_cast<std::size_t>(c.i), j = static_cast<std::size_t>(c.j);
     const double dx = x[j] - x[i], dy = y[j] - y[i];
@@ -281,6 +321,8 @@ void Simulation::pair_forces() {
       inv.n = im[i] + im[j];
       inv.t = inv.n + li * li * ii[i] + lj * lj * ii[j];
     }
+    const ContactLaw& law = kPairs ? laws[mat[i] * rows + mat[j]].law : class_law;
+    if constexpr (kPairs) lost.half_ks = 0.5 * law.ks;
     const SlotForce f = slot_force<kWater>(law, c.contact, overlap, vn, vs, dt, inv, lost);
     // Force on j: fn n + fs t, t = (-ny, nx); on i the opposite. Both get torque -fs * lever.
     const double fxj = f.fn * nx - f.fs * ny, fyj = f.fn * ny + f.fs * nx;
@@ -291,7 +333,7 @@ void Simulation::pair_forces() {
     tq[i] -= f.fs * li;
     tq[j] -= f.fs * lj;
     if constexpr (kRolling) {
-      if (f.contact_fn > 0.0) {
+      if (f.contact_fn > 0.0 && (!kPairs || law.mu_r > 0.0)) {
         const double w_rel = w[i] - w[j];
         const double m = rolling_resistance_torque(law.mu_r, r[i] * r[j] / touch, f.contact_fn, w_rel,
                                                    ii[i] + ii[j], dt);
@@ -304,18 +346,20 @@ void Simulation::pair_forces() {
   book(ledger_, lost, drag_power_);
 }
 
-template <bool kWater, bool kRecord, bool kRolling>
+template <bool kWater, bool kRecord, bool kRolling, bool kPairs>
 void Simulation::wall_forces() {
   const double dt = terms_.dt;
   const double reach = reach_;
   const double watched = watched_ratio_;
-  const ContactLaw& law = terms_.particle_wall.law;
+  const ContactLaw& class_law = terms_.particle_wall.law;  // every contact's, in a scene without pairs
+  [[maybe_unused]] const InteractionLaw* laws = terms_.materials.particle_wall.data();
+  [[maybe_unused]] const std::size_t rows = terms_.materials.rows;
   if constexpr (kRecord) {
     std::fill(seg_fx_.begin(), seg_fx_.end(), 0.0);
     std::fill(seg_fy_.begin(), seg_fy_.end(), 0.0);
     std::fill(seg_moment_.begin(), seg_moment_.end(), 0.0);
   }
-  Dissipation lost = dissipation_for(law, dt, ledger_, drag_power_);
+  Dissipation lost = dissipation_for(class_law, dt, ledger_, drag_power_);
   WallSlot* const end = detector_.wall_pairs().data() + detector_.wall_pairs().size();
   for (WallSlot* slot = detector_.wall_pairs().data(); slot != end; ++slot) {
     WallSlot& c = *slot;
@@ -367,13 +411,15 @@ void Simulation::wall_forces() {
       inv.n = state_.inv_mass[i];
       inv.t = inv.n + li * li * state_.inv_inertia[i];
     }
+    const ContactLaw& law = kPairs ? laws[state_.material[i] * rows + s.material].law : class_law;
+    if constexpr (kPairs) lost.half_ks = 0.5 * law.ks;
     const SlotForce f = slot_force<kWater>(law, c.contact, overlap, vn, vs, dt, inv, lost);
     const double fxw = f.fn * nx - f.fs * ny, fyw = f.fn * ny + f.fs * nx;  // force on the wall
     fx_[i] -= fxw;
     fy_[i] -= fyw;
     torque_[i] -= f.fs * li;
     if constexpr (kRolling) {
-      if (f.contact_fn > 0.0) {
+      if (f.contact_fn > 0.0 && (!kPairs || law.mu_r > 0.0)) {
         const double w_rel = state_.omega[i];
         const double m = rolling_resistance_torque(law.mu_r, ri, f.contact_fn, w_rel, state_.inv_inertia[i], dt);
         torque_[i] += m;
@@ -505,6 +551,12 @@ std::int64_t Simulation::alive_count() const {
 }
 
 ContactMeasure Simulation::measure_contacts() const {
+  return terms_.has_pairs() ? tally_contacts<true>() : tally_contacts<false>();
+}
+
+// Each contact's springs are its law's: its class's, or with pairs the one its materials pick.
+template <bool kPairs>
+ContactMeasure Simulation::tally_contacts() const {
   ContactMeasure m;
   const ParticleState& s = state_;
   const auto note = [&](double overlap, double rmin, double kn, double ks, double shear, std::int32_t who) {
@@ -522,8 +574,8 @@ ContactMeasure Simulation::measure_contacts() const {
     const double overlap = s.radius[i] + s.radius[j] - d;
     if (!(overlap > 0.0)) continue;
     const bool i_smaller = s.radius[i] <= s.radius[j];
-    note(overlap, std::min(s.radius[i], s.radius[j]), terms_.particle_particle.law.kn,
-         terms_.particle_particle.law.ks, c.contact.shear, i_smaller ? c.i : c.j);
+    const ContactLaw& law = (kPairs ? terms_.pair_law(s.material[i], s.material[j]) : terms_.particle_particle).law;
+    note(overlap, std::min(s.radius[i], s.radius[j]), law.kn, law.ks, c.contact.shear, i_smaller ? c.i : c.j);
   }
   for (const WallSlot& c : detector_.wall_pairs()) {
     const auto i = static_cast<std::size_t>(c.i);
@@ -533,7 +585,8 @@ ContactMeasure Simulation::measure_contacts() const {
     const double depth = depth_behind(seg, s.x[i], s.y[i]);
     const double overlap = s.radius[i] + (depth > 0.0 ? depth : -std::hypot(cp.cx - s.x[i], cp.cy - s.y[i]));
     if (!(overlap > 0.0)) continue;
-    note(overlap, s.radius[i], terms_.particle_wall.law.kn, terms_.particle_wall.law.ks, c.contact.shear, c.i);
+    const ContactLaw& law = (kPairs ? terms_.wall_law(s.material[i], seg.material) : terms_.particle_wall).law;
+    note(overlap, s.radius[i], law.kn, law.ks, c.contact.shear, c.i);
   }
   return m;
 }

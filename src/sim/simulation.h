@@ -107,14 +107,20 @@ class Simulation {
   const std::vector<double>& segment_moment() const { return seg_moment_; }
 
  private:
-  template <bool kWater, bool kRolling>
+  template <bool kWater, bool kRolling, bool kPairs>
   void pair_forces();
-  template <bool kWater, bool kRecord, bool kRolling>
+  template <bool kWater, bool kRecord, bool kRolling, bool kPairs>
   void wall_forces();
   template <bool kDamping>
   void integrate();
+  template <bool kPairs>
   void init_pair(PairSlot& p) const;
+  template <bool kPairs>
   void init_wall(WallSlot& w) const;
+  ContactDetector::PairInit pair_initialiser();  // init_pair<has pairs>: called by the detector for a new slot
+  ContactDetector::WallInit wall_initialiser();
+  template <bool kPairs>
+  ContactMeasure tally_contacts() const;
   double gravity_work() const;
   void note_event(StepEvent::Kind kind, std::int32_t i, std::int32_t partner, bool wall, double overlap);
 

@@ -57,10 +57,8 @@ TEST(Restitution, HeadOnPairMatchesClippedAnalyticSolution) {
   for (double e = 0.1; e < 0.95; e += 0.1) {
     const double zeta = damping_ratio_from_restitution(e);
     const double wd = w0 * std::sqrt(1.0 - zeta * zeta);
-    const double beta = zeta / std::sqrt(1.0 - zeta * zeta);
-    const double phi = M_PI - std::atan2(2.0 * zeta * std::sqrt(1.0 - zeta * zeta), 1.0 - 2.0 * zeta * zeta);
-    const double e_clip = std::exp(-beta * phi) * (beta * std::sin(phi) - std::cos(phi));
-    const double t_clip = phi / wd;
+    const testing::ClippedImpact clip = testing::clipped_impact(e, kKn, m_eff);
+    const double e_clip = clip.restitution, t_clip = clip.duration;
     const Impact got = collide(e, (M_PI / wd) / 4000.0);
     SCOPED_TRACE(::testing::Message() << "e = " << e << ", zeta = " << zeta);
     EXPECT_NEAR(got.restitution, e_clip, 0.01 * e_clip);
