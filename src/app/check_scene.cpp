@@ -35,8 +35,9 @@ constexpr double kMaxDragStepFraction = 0.1;
 // Largest / smallest radius: the step is set by the smallest disk and the broad phase slows with the size mix.
 constexpr double kMaxSizeRatio = 10.0;
 
-void print_class(const char* name, const InteractionClass& c, double m_small, double m_large, bool wall) {
-  std::printf("  %-18s Kn %.4g N/m, Ks %.4g N/m, mu %.4g, ", name, c.kn, c.ks, c.mu);
+// A law with the dashpots it gives: `m_lo` .. `m_hi` are the effective masses of the contacts it may act in.
+void print_class(const std::string& name, const InteractionClass& c, double m_lo, double m_hi) {
+  std::printf("  %-18s Kn %.4g N/m, Ks %.4g N/m, mu %.4g, ", name.c_str(), c.kn, c.ks, c.mu);
   if (c.rolling_resistance > 0.0) std::printf("rolling resistance mu_r %.4g, ", c.rolling_resistance);
   if (c.damping == InteractionClass::Damping::coefficients) {
     std::printf("eta_n %.4g N s/m, eta_s %.4g N s/m (given)\n", c.eta_n, c.eta_s);
@@ -44,11 +45,8 @@ void print_class(const char* name, const InteractionClass& c, double m_small, do
   }
   const double l = std::log(c.restitution);
   const double zeta = -l / std::sqrt(M_PI * M_PI + l * l);
-  // Effective masses: wall contacts use the disk's mass; pairs m1 m2 / (m1 + m2).
-  const double lo = wall ? m_small : 0.5 * m_small;
-  const double hi = wall ? m_large : 0.5 * m_large;
   std::printf("restitution %.4g -> damping ratio %.4g, eta_n %.4g .. %.4g N s/m per contact\n", c.restitution, zeta,
-              2 * zeta * std::sqrt(lo * c.kn), 2 * zeta * std::sqrt(hi * c.kn));
+              2 * zeta * std::sqrt(m_lo * c.kn), 2 * zeta * std::sqrt(m_hi * c.kn));
 }
 
 }  // namespace
@@ -77,6 +75,36 @@ ParticleRanges particle_ranges(const ParticleState& p, double density) {
     r.m_total += m;
   }
   return r;
+}
+
+// The default classes, then the scene's materials (what carries each) and the law of each pair of them.
+// Effective masses: a pair m1 m2 / (m1 + m2), from half the lightest disk's mass; against a wall, the disk's own.
+void print_laws(const ScenePlan& plan, const ParticleRanges& r) {
+  const Scene& s = plan.scene();
+  std::printf("interaction classes%s:\n", s.pairs.empty() ? "" : " (the defaults)");
+  print_class("particle-particle", s.particle_particle, 0.5 * r.m_lo, 0.5 * r.m_hi);
+  print_class("particle-wall", s.particle_wall, r.m_lo, r.m_hi);
+  if (s.materials.empty()) return;
+  std::printf("materials:");
+  for (std::size_t k = 0; k < s.materials.size(); ++k) {
+    const auto row = static_cast<MaterialRow>(k + 1);
+    const auto disks = std::count(plan.materials.back().begin(), plan.materials.back().end(), row);
+    std::printf("%s %s (%td disk%s", k ? "," : "", s.materials[k].c_str(), disks, disks == 1 ? "" : "s");
+    for (const Wall& w : s.walls) {
+      if (w.material == row) std::printf(", wall \"%s\"", w.name.c_str());
+    }
+    std::printf(")");
+  }
+  std::printf("\n");
+  if (s.pairs.empty()) {
+    std::printf("no pairs: every contact takes its default class\n");
+    return;
+  }
+  std::printf("pairs (each in place of the default class for the contacts it joins: disk-disk, and a disk of one "
+              "material on a wall of the other):\n");
+  for (const MaterialPair& p : s.pairs) {
+    print_class(s.materials[p.a - 1] + " - " + s.materials[p.b - 1], p.law, 0.5 * r.m_lo, r.m_hi);
+  }
 }
 
 void print_chain(const ScenePlan& plan) {
@@ -187,11 +215,30 @@ PlausibleSpeed plausible_speed(const Scene& s, const ParticleState& p, const Dom
   return v;
 }
 
+// The softest law of a disk-wall contact: the default particle-wall class, or a pair naming a material a wall
+// carries. Its JSON path is what the wall-impact warning says to raise.
+struct WallLaw {
+  double kn = 0.0;  // N/m
+  std::string path;
+};
+
+WallLaw softest_wall_law(const Scene& s) {
+  WallLaw soft{s.particle_wall.kn, "/contact/particle_wall/kn"};
+  const auto on_a_wall = [&](MaterialRow m) {
+    return std::any_of(s.walls.begin(), s.walls.end(), [m](const Wall& w) { return w.material == m; });
+  };
+  for (std::size_t k = 0; k < s.pairs.size(); ++k) {
+    const MaterialPair& p = s.pairs[k];
+    if (p.law.kn < soft.kn && (on_a_wall(p.a) || on_a_wall(p.b))) soft = {p.law.kn, "/contact/pairs/" + std::to_string(k) + "/kn"};
+  }
+  return soft;
+}
+
 // The fastest impact on a wall that a disk of radius r stops within the watchdog's overlap limit: undamped,
 // (1/2) m v^2 = (1/2) Kn (limit r)^2, so v = (limit r) sqrt(Kn / m); the same for every r, since m ~ r^2.
 double wall_stop_speed(const Scene& s, double r) {
   const double m = s.density * M_PI * r * r;
-  return s.watchdog.max_overlap_ratio * r * std::sqrt(s.particle_wall.kn / m);
+  return s.watchdog.max_overlap_ratio * r * std::sqrt(softest_wall_law(s).kn / m);
 }
 
 // k v dt / m_eff for the two smallest disks (m_eff = m/2, the lightest pair) at speed v, k = CD (2r) rho_w / 2.
@@ -272,7 +319,7 @@ std::optional<std::string> impact_warning(const Scene& s, const ParticleRanges& 
   const double kn = m * std::pow(v.total() / (s.watchdog.max_overlap_ratio * r.r_lo), 2);
   return "wall impact: the plausible speed " + format_double(v.total(), "%.4g") + " m/s is above " +
          format_double(stop, "%.4g") + " m/s, the fastest impact on a wall that stops within /watchdog/max_overlap_ratio = " +
-         format_double(s.watchdog.max_overlap_ratio, "%.3g") + " (undamped estimate): raise /contact/particle_wall/kn to " +
+         format_double(s.watchdog.max_overlap_ratio, "%.3g") + " (undamped estimate): raise " + softest_wall_law(s).path + " to " +
          format_double(kn, "%.3g") + " N/m or more, or expect the watchdog to stop the run at such an impact";
 }
 
@@ -347,9 +394,7 @@ int check_command(const std::string& scene_file, const std::vector<Override>& ov
   std::printf("particles: %zu (%zu fixed), radius %.4g .. %.4g m, mass %.4g .. %.4g kg/m, total %.4g kg/m\n",
               p.size(), r.fixed, r.r_lo, r.r_hi, r.m_lo, r.m_hi, r.m_total);
   std::printf("walls: %zu polylines, %zu elements\n", s.walls.size(), build_wall_segments(s.walls).size());
-  std::printf("interaction classes:\n");
-  print_class("particle-particle", s.particle_particle, r.m_lo, r.m_hi, false);
-  print_class("particle-wall", s.particle_wall, r.m_lo, r.m_hi, true);
+  print_laws(plan, r);
   print_terms(s);
   print_time_and_cost(s, plan.limits.back(), p.size());
   print_expected_error(s.time.dt / plan.limits.back().critical);

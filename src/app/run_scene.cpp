@@ -119,9 +119,11 @@ std::optional<Checkpoint> prerequisite_state(const RunRequest& req, int& status)
   return read_checkpoint(file);
 }
 
-StartState from_checkpoint(const Checkpoint& c, const Scene& scene) {
+// The particles' materials are not in checkpoints: they are the root's, as the plan gives them to this scene.
+StartState from_checkpoint(const Checkpoint& c, const RunRequest& req) {
   StartState s;
-  s.particles = checkpoint_state(c, scene.density);
+  s.particles = checkpoint_state(c, req.scene().density);
+  s.particles.material = req.plan->materials[req.index];
   s.time_origin = c.time_origin;
   s.steps = c.steps;
   s.removed = c.removed;
@@ -134,7 +136,7 @@ StartState from_checkpoint(const Checkpoint& c, const Scene& scene) {
 // histories (they belong to the prerequisite's geometry) and moved by its particles.perturbation when it has
 // one (a root scene's is in its own particles, model/scene_particles.h). The root: its own particles.
 std::optional<StartState> start_state(const RunRequest& req, int& status) {
-  if (req.resume) return from_checkpoint(req.resume->checkpoint, req.scene());
+  if (req.resume) return from_checkpoint(req.resume->checkpoint, req);
   if (req.index == 0) {
     StartState s;
     s.particles = req.plan->root_state;
@@ -142,7 +144,7 @@ std::optional<StartState> start_state(const RunRequest& req, int& status) {
   }
   std::optional<Checkpoint> c = prerequisite_state(req, status);
   if (!c) return std::nullopt;
-  StartState s = from_checkpoint(*c, req.scene());
+  StartState s = from_checkpoint(*c, req);
   const Scene& scene = req.scene();
   s.time_origin = scene.start->clock ? *scene.start->clock : c->time();
   s.steps = 0;

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "app/chain_materials.h"
 #include "app/chain_overrides.h"
 #include "common/format.h"
 #include "io/content_hash.h"
@@ -91,6 +92,10 @@ ScenePlan plan_scene(const std::string& file, const std::vector<Override>& overr
   plan.chain = load_chain(file, overrides);
   plan.hashes = chain_hashes(plan.chain);
   plan.root_state = initial_state(plan.chain.front());
+  for (const Scene& s : plan.chain) {
+    plan.materials.push_back(materials_in_scene(plan.chain.front(), plan.root_state.material, s));
+    check_materials_carried(plan.chain.front(), plan.root_state.material, s, plan.materials.back());
+  }
   // Radii never change along the chain; masses follow each scene's own density.
   double r_min = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < plan.root_state.size(); ++i) {

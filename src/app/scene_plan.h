@@ -18,6 +18,9 @@ struct ScenePlan {
   std::vector<Scene> chain;          // chain.front(): the root (no start); chain.back(): the scene asked for
   std::vector<std::string> hashes;   // per scene: chain_hashes(chain)
   ParticleState root_state;          // the root's initial particles
+  // Per scene: each particle's material row in that scene's contact.materials (the root's materials, matched
+  // by name: app/chain_materials.h); what a run's particles carry, since checkpoints do not hold them.
+  std::vector<std::vector<MaterialRow>> materials;
   std::vector<StepLimit> limits;     // per scene
 
   const Scene& scene() const { return chain.back(); }
@@ -33,8 +36,8 @@ std::vector<Scene> load_chain(const std::string& file, const std::vector<Overrid
 // hash. The cache key: changing any scene of the chain, by its file or by an override, changes it.
 std::vector<std::string> chain_hashes(const std::vector<Scene>& chain);
 
-// load_chain and chain_hashes, then builds the root's particles and checks every scene's time step. Throws
-// SceneError.
+// load_chain and chain_hashes, then builds the root's particles, gives each scene its particles' materials (refusing
+// a declared material nothing carries) and checks every scene's time step. Throws SceneError.
 ScenePlan plan_scene(const std::string& file, const std::vector<Override>& overrides);
 
 // The scene's domain (particles whose centre leaves it are removed): /domain when given, else the box of the

@@ -43,6 +43,7 @@ VariantSpec kn_variant(const Scene& s, double factor) {
   v.dt_factor = v.dt / s.time.dt;
   v.sets = {"/contact/particle_particle=" + scaled_class_json(s.particle_particle, factor),
             "/contact/particle_wall=" + scaled_class_json(s.particle_wall, factor), "/time/dt=" + exact_number(v.dt)};
+  if (!s.pairs.empty()) v.sets.push_back("/contact/pairs=" + scaled_pairs_json(s, factor));
   return v;
 }
 
@@ -73,7 +74,9 @@ std::vector<double> dt_factors(double cap, bool quick) {
   return out;
 }
 
-std::string scaled_class_json(const InteractionClass& c, double kn_factor) {
+namespace {
+
+nlohmann::json scaled_class(const InteractionClass& c, double kn_factor) {
   nlohmann::json j;
   j["kn"] = c.kn * kn_factor;
   j["ks"] = c.ks * kn_factor;
@@ -85,7 +88,21 @@ std::string scaled_class_json(const InteractionClass& c, double kn_factor) {
   } else {
     j["restitution"] = c.restitution;
   }
-  return j.dump();
+  return j;
+}
+
+}  // namespace
+
+std::string scaled_class_json(const InteractionClass& c, double kn_factor) { return scaled_class(c, kn_factor).dump(); }
+
+std::string scaled_pairs_json(const Scene& s, double kn_factor) {
+  nlohmann::json pairs = nlohmann::json::array();
+  for (const MaterialPair& p : s.pairs) {
+    nlohmann::json j = scaled_class(p.law, kn_factor);
+    j["materials"] = {s.materials[p.a - 1], s.materials[p.b - 1]};
+    pairs.push_back(std::move(j));
+  }
+  return pairs.dump();
 }
 
 std::vector<VariantSpec> study_variants(const Scene& scene, double allowed_dt, bool quick) {

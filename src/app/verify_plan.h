@@ -41,6 +41,8 @@ std::vector<double> dt_factors(double cap, bool quick);
 // One interaction class as the JSON object a --set of it takes, Kn and Ks times `kn_factor`, given dashpot
 // coefficients times its square root.
 std::string scaled_class_json(const InteractionClass& c, double kn_factor);
+// The scene's contact.pairs as the JSON array a --set of it takes, each law scaled as scaled_class_json.
+std::string scaled_pairs_json(const Scene& s, double kn_factor);
 
 // The variants of `scene` (loaded with its chain) whose largest allowed step is `allowed_dt`.
 std::vector<VariantSpec> study_variants(const Scene& scene, double allowed_dt, bool quick);

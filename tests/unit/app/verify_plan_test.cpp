@@ -43,6 +43,30 @@ TEST(VerifyPlan, KnIsScaledWithItsDashpotsSoThatTheDampingRatioStays) {
   EXPECT_DOUBLE_EQ(nlohmann::json::parse(scaled_class_json(c, 0.25))["rolling_resistance"].get<double>(), 0.1);
 }
 
+TEST(VerifyPlan, KnVariantsScaleEveryPairLawToo) {
+  const Scene s = load_scene_text(R"({"particles": {"list": [{"position": [0, 1], "radius": 0.3, "material": "a"}]},
+    "contact": {"particle_particle": {"kn": 9e6, "ks": 3e6, "mu": 0.1, "eta_n": 2e3, "eta_s": 1e3},
+                "particle_wall": {"kn": 9e6, "ks": 3e6, "mu": 0.1, "restitution": 0.05},
+                "materials": ["a", "b"],
+                "pairs": [{"materials": ["b", "a"], "kn": 4e6, "ks": 1e6, "mu": 0.7, "restitution": 0.5}]},
+    "time": {"dt": 2.5e-4, "end": 1}})", "v.json");
+  const std::vector<VariantSpec> v = study_variants(s, 9.4e-4, true);
+  ASSERT_EQ(v.back().name, "kn_x0.3");
+  ASSERT_EQ(v.back().sets.size(), 4u);
+  const std::string& set = v.back().sets.back();
+  ASSERT_EQ(set.rfind("/contact/pairs=", 0), 0u) << set;
+  const nlohmann::json pairs = nlohmann::json::parse(set.substr(std::string("/contact/pairs=").size()));
+  ASSERT_EQ(pairs.size(), 1u);
+  EXPECT_EQ(pairs[0]["materials"], nlohmann::json::parse(R"(["b", "a"])"));
+  EXPECT_DOUBLE_EQ(pairs[0]["kn"].get<double>(), 1.2e6);
+  EXPECT_DOUBLE_EQ(pairs[0]["ks"].get<double>(), 0.3e6);
+  EXPECT_DOUBLE_EQ(pairs[0]["restitution"].get<double>(), 0.5);
+  // The variant loads: the scene with its --set values is a valid scene.
+  std::vector<Override> overrides;
+  for (const std::string& o : v.back().sets) overrides.push_back(parse_override(o));
+  EXPECT_EQ(load_scene_text(s.canonical_json, "v.json", overrides).pairs[0].law.kn, 1.2e6);
+}
+
 TEST(VerifyPlan, VariantsOfAScene) {
   const Scene s = load_scene_text(R"({"particles": {"list": [{"position": [0, 1], "radius": 0.3}]},
     "contact": {"particle_particle": {"kn": 9e6, "ks": 3e6, "mu": 0.1, "eta_n": 2e3, "eta_s": 1e3},
