@@ -31,14 +31,12 @@ Simulation::Simulation(ModelTerms terms, std::vector<WallSegment> segments, Part
   fx_.assign(state_.size(), 0.0);
   fy_.assign(state_.size(), 0.0);
   torque_.assign(state_.size(), 0.0);
-  // A state built by hand without materials has none; one whose materials were lost on the way (a checkpoint's,
-  // which does not hold them) must not silently take the default laws.
+  // A state built array by array (tests, tools) may leave out the materials: its disks then have none. Any other
+  // length is a caller's mistake, which the look-ups of the step would turn into reads out of bounds.
+  if (state_.material.empty()) state_.material.assign(state_.size(), 0);
   if (state_.material.size() != state_.size()) {
-    if (terms_.has_pairs() && !state_.material.empty()) {
-      throw std::invalid_argument("Simulation: " + std::to_string(state_.material.size()) + " particle materials for " +
-                                  std::to_string(state_.size()) + " particles");
-    }
-    state_.material.assign(state_.size(), 0);
+    throw std::invalid_argument("Simulation: " + std::to_string(state_.material.size()) + " particle materials for " +
+                                std::to_string(state_.size()) + " particles");
   }
   detector_.insert_particles(state_);
 }

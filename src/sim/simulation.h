@@ -117,7 +117,9 @@ class Simulation {
   void init_pair(PairSlot& p) const;
   template <bool kPairs>
   void init_wall(WallSlot& w) const;
-  ContactDetector::PairInit pair_initialiser();  // init_pair<has pairs>: called by the detector for a new slot
+  // init_pair / init_wall with kPairs = terms_.has_pairs(), which the detector calls for each new slot (made in
+  // the constructor's initialiser list: they read only terms_, already constructed).
+  ContactDetector::PairInit pair_initialiser();
   ContactDetector::WallInit wall_initialiser();
   template <bool kPairs>
   ContactMeasure tally_contacts() const;
