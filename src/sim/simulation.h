@@ -109,14 +109,22 @@ class Simulation {
  private:
   using ForceLoop = void (Simulation::*)();
   void choose_force_loops();
-  template <bool kWater, bool kRolling>
+  template <bool kWater, bool kRolling, bool kPairs>
   void pair_forces();
-  template <bool kWater, bool kRecord, bool kRolling>
+  template <bool kWater, bool kRecord, bool kRolling, bool kPairs>
   void wall_forces();
   template <bool kDamping>
   void integrate();
+  template <bool kPairs>
   void init_pair(PairSlot& p) const;
+  template <bool kPairs>
   void init_wall(WallSlot& w) const;
+  // init_pair / init_wall with kPairs = terms_.has_pairs(), which the detector calls for each new slot (made in
+  // the constructor's initialiser list: they read only terms_, already constructed).
+  ContactDetector::PairInit pair_initialiser();
+  ContactDetector::WallInit wall_initialiser();
+  template <bool kPairs>
+  ContactMeasure tally_contacts() const;
   double gravity_work() const;
   void note_event(StepEvent::Kind kind, std::int32_t i, std::int32_t partner, bool wall, double overlap);
 
