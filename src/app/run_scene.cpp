@@ -21,6 +21,7 @@
 #include "common/format.h"
 #include "io/atomic_file.h"
 #include "io/checkpoint.h"
+#include "lesson/lesson_measures.h"
 #include "model/perturbation.h"
 #include "plots/plot_figures.h"
 #include "scene/scene_error.h"
@@ -180,6 +181,7 @@ void add_observers(RunLoop& loop, const RunRequest& req, const Simulation& sim) 
   if (scene.analysis) {
     loop.add(std::make_unique<FlowAnalyses>(scene, segregation_reference(req, sim), req.out_dir, prov));
   }
+  if (scene.lesson && req.top) loop.add(make_lesson_measure(LessonContext{scene, req.out_dir, prov}));
   const fs::path series_file = scene.output.series ? req.out_dir / "series.csv" : fs::path();
   loop.add(std::make_unique<Series>(series_file, prov, scene.output.front_direction));
   // The renderer is only initialised when the scene asks for frames (and not for prerequisites).

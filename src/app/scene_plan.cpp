@@ -10,6 +10,7 @@
 #include "app/chain_overrides.h"
 #include "common/format.h"
 #include "io/content_hash.h"
+#include "lesson/lesson_measures.h"
 #include "scene/scene_error.h"
 #include "version.h"
 
@@ -91,6 +92,7 @@ ScenePlan plan_scene(const std::string& file, const std::vector<Override>& overr
   ScenePlan plan;
   plan.chain = load_chain(file, overrides);
   plan.hashes = chain_hashes(plan.chain);
+  for (const Scene& s : plan.chain) check_lesson(s);
   plan.root_state = initial_state(plan.chain.front());
   for (const Scene& s : plan.chain) {
     plan.materials.push_back(materials_in_scene(plan.chain.front(), plan.root_state.material, s));

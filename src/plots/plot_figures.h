@@ -22,6 +22,7 @@
 //                        least-squares lines (Figs 27-30)   <- head_radii.csv, summary.json
 //   head_overturn        the head's forward rotation, and its grains laid down and lifted, vs time
 //                        (conclusion 5)            <- head_overturn.csv, summary.json
+//   lesson               a demo's lesson figure (plots/lesson_figure.h)   <- lesson.csv, summary.json
 // and by plot_comparison (both runs must have the input):
 //   comparison_mean_velocity   mean flow velocity of both runs (Fig. 12)
 //   comparison_head_radii      initial and both final regression lines (Fig. 31)

@@ -10,6 +10,7 @@
 #include "common/format.h"
 #include "plots/figure_inputs.h"
 #include "plots/gnuplot.h"
+#include "plots/lesson_figure.h"
 #include "plots/plot_figures.h"
 
 namespace debrisbox {
@@ -528,6 +529,7 @@ std::vector<PlotResult> plot_run(const std::string& run_dir, int width, int heig
   add(passes_figure(run));
   add(head_radii_figure(run));
   add(head_overturn_figure(run, height));
+  add(lesson_figure(run, height));
   if (figures.empty()) return {};
   return render_gnuplot_all(run.dir / "plots", figures, width, height);
 }

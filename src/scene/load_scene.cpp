@@ -18,6 +18,7 @@
 #include "scene/json_reader.h"
 #include "scene/list_overlap.h"
 #include "scene/read_contact.h"
+#include "scene/read_lesson.h"
 #include "scene/scene_json.h"
 #include "scene/scene_error.h"
 
@@ -617,6 +618,7 @@ void record_effective_json(json effective, Scene& s) {
   s.canonical_json = effective.dump(-1, ' ', false, json::error_handler_t::replace);
   json identity = effective;
   if (identity.contains("output") && identity["output"].is_object()) identity["output"].erase("checkpoint_every");
+  identity.erase("lesson");  // words and a measure: no result depends on them
   s.identity_json = identity.dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
@@ -626,7 +628,7 @@ Scene build_scene(const json& root, const std::string& file) {
   json effective = json::object();
   JsonReader r(root, file, "", &effective);
   r.expect_object({"name", "description", "gravity", "material", "particles", "geometry", "contact", "water",
-                   "damping", "time", "start", "stop", "domain", "watchdog", "output", "analysis"},
+                   "damping", "time", "start", "stop", "domain", "watchdog", "output", "analysis", "lesson"},
                   "a JSON object at the top level");
   read_identity(r, file, s);
   // Ahead of the particles and walls that name them (read_contact reads them again, into the effective JSON).
@@ -655,6 +657,7 @@ Scene build_scene(const json& root, const std::string& file) {
                                          "head_count", "radius_class_width", "wall_alpha", "wall_dense_fraction"},
                                         "an object {\"bed\": wall name, ...}"));
   }
+  if (r.has("lesson")) s.lesson = read_lesson(r);
   if (r.has("domain")) s.domain = read_domain(r.object("domain", {"min", "max"}, "an object {\"min\": [x, y], \"max\": [x, y]}"));
   s.watchdog = read_watchdog(r);
   std::vector<std::string> checkpoint_paths;

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "common/vec2.h"
 
 namespace debrisbox {
@@ -171,6 +173,18 @@ struct AnalysisSettings {
   double wall_dense_fraction = 0.25;
 };
 
+// A teaching demo's lesson (docs/demos/): what the demo asks and expects, in words for its page and report, and
+// the measure that computes the number it is about (src/lesson/). Absent: not a demo. It changes no result, so
+// it is not part of the scene's hash.
+struct LessonSettings {
+  std::string page;         // the lesson page, relative to the source tree (docs/demos/<name>.md)
+  std::string question;
+  std::string expected;     // the expected result in words, with its number
+  std::string source;       // where that number comes from: a closed form or a published scaling
+  std::string measure;      // a measure of src/lesson/lesson_measures.h (checked when the run is planned)
+  nlohmann::json parameters = nlohmann::json::object();  // the measure's own settings, read by the measure
+};
+
 struct Domain {
   Vec2d min;  // m; particles whose centre leaves [min, max] are removed and counted
   Vec2d max;
@@ -225,6 +239,7 @@ struct Scene {
   std::optional<StartFrom> start;
   std::optional<StopCondition> stop;
   std::optional<AnalysisSettings> analysis;
+  std::optional<LessonSettings> lesson;
   std::optional<Domain> domain;   // absent: bounding box of walls and particles, widened (see README)
   WatchdogSettings watchdog;
   OutputSettings output;
