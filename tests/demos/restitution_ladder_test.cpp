@@ -32,6 +32,20 @@ TEST(DemoRestitutionLadder, EachReboundOverItsDropIsTheClippedRestitutionSquared
   EXPECT_FALSE(m.at("disks")[5].contains("material"));
 }
 
+// The measure is an observer like the others: a run stopped between the impacts and the tops of the rebounds
+// (every disk is in the air at 0.6 s) and resumed writes the same lesson.csv and lesson block.
+TEST(DemoRestitutionLadder, AResumedRunMeasuresWhatTheWholeRunMeasures) {
+  const ScratchDir dir("demo-ladder-resume");
+  const std::string at = "--set /output/checkpoints=[0.6] ";
+  const DemoRun whole = run_demo(dir, "restitution_ladder", at, "whole");
+  ASSERT_EQ(run_demo(dir, "restitution_ladder", at + "--until 0.6", "resumed").status, 0);
+  const DemoRun resumed = run_demo(dir, "restitution_ladder", at + "--resume auto", "resumed");
+  ASSERT_EQ(whole.status, 0) << whole.err;
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_EQ(whole.summary.at("lesson"), resumed.summary.at("lesson"));
+  EXPECT_EQ(slurp(dir / "whole" / "lesson.csv"), slurp(dir / "resumed" / "lesson.csv"));
+}
+
 TEST(DemoRestitutionLadder, AnUnknownMeasureIsRefusedWithTheNearestName) {
   const ScratchDir dir("demo-ladder-bad");
   const DemoRun run = run_demo(dir, "restitution_ladder", "--set /lesson/measure='\"bounce_height\"'");
