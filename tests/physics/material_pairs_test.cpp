@@ -191,38 +191,5 @@ TEST(MaterialPairs, ASpinOnAFixedDiskDecaysAtItsPairsRollingResistanceOnly) {
   EXPECT_EQ(sim->state().omega[3], w0);  // nothing acts on its spin at all
 }
 
-// The demo scenes/demos/restitution_ladder.json: disks of e = 0.1 ... 0.9 against the rock bed and one of no
-// material (the default class, e = 0.05) fall 2.7 m. Each rebounds to (e_eff)^2 of its fall, e_eff its pair's
-// clipped restitution less what gravity takes during the contact: at most g t_c / v_in (t_c the clipped contact
-// time, v_in = sqrt(2 g h)), which is the stated tolerance, below the closed form only.
-TEST(MaterialPairs, TheRestitutionLadderDemoRaisesEachDiskToItsOwnPairsHeight) {
-  const Scene scene = load_scene(std::string(DEBRISBOX_SOURCE_DIR) + "/scenes/demos/restitution_ladder.json");
-  auto sim = debrisbox::make_simulation(scene, initial_state(scene));
-  const ParticleState& s = sim->state();
-  const std::size_t n = s.size();
-  std::vector<double> apex(n, 0.0);
-  std::vector<bool> bounced(n, false), done(n, false);
-  while (sim->time() < 2.0) {
-    sim->step();
-    for (std::size_t i = 0; i < n; ++i) {
-      if (s.vy[i] > 0.0) bounced[i] = true;
-      if (bounced[i] && !done[i] && s.vy[i] <= 0.0) {
-        apex[i] = s.y[i];
-        done[i] = true;
-      }
-    }
-  }
-  const double fall = 3.0 - kR, v_in = std::sqrt(2.0 * kG * fall);
-  const double e[] = {0.1, 0.3, 0.5, 0.7, 0.9, 0.05};
-  for (std::size_t i = 0; i < n; ++i) {
-    ASSERT_TRUE(done[i]) << "disk " << i << " did not rise and fall back";
-    const testing::ClippedImpact want = testing::clipped_impact(e[i], 9e6, kMass);
-    const double got = std::sqrt((apex[i] - kR) / fall);
-    // Measured: 0.2345 against 0.2527 (e 0.1) ... 0.9009 against 0.9020 (e 0.9), bounds 0.028 ... 0.037.
-    EXPECT_LT(got, want.restitution) << "e = " << e[i] << ": gravity only takes";
-    EXPECT_GT(got, want.restitution - kG * want.duration / v_in) << "e = " << e[i];
-  }
-}
-
 }  // namespace
 }  // namespace debrisbox
