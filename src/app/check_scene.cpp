@@ -120,7 +120,7 @@ void print_chain(const ScenePlan& plan) {
   std::printf("\n");
 }
 
-// Water drag, global damping, wall probes, the stop condition, the analyses.
+// Water drag, global damping, wall probes, the stop condition, the analyses, a demo's lesson.
 void print_terms(const Scene& s) {
   bool probes = false;
   for (const Wall& w : s.walls) probes = probes || w.record_forces;
@@ -146,6 +146,10 @@ void print_terms(const Scene& s) {
                 s.analysis->bed.c_str(), s.analysis->flow_direction.x, s.analysis->flow_direction.y,
                 s.analysis->profile_times.size(), s.analysis->field_times.size(),
                 s.analysis->plain_start ? ", head sample on the plain" : "");
+  }
+  if (s.lesson) {
+    std::printf("lesson: %s\n  measured by %s %s, page %s\n", s.lesson->question.c_str(), s.lesson->measure.c_str(),
+                s.lesson->parameters.dump().c_str(), s.lesson->page.c_str());
   }
 }
 
