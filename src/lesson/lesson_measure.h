@@ -41,6 +41,8 @@ class LessonMeasure : public Observer {
   virtual void restore_own_state(const nlohmann::json& state) = 0;
   // One row of lesson.csv, as many values as columns.
   void add_row(const std::vector<double>& values);
+  // Empties lesson.csv's table (a measure whose table is a profile of the latest state, not a time series).
+  void clear_rows() { rows_.clear(); }
 
   const Scene& scene() const { return scene_; }
 

@@ -1,6 +1,7 @@
 #include "lesson/lesson_measures.h"
 
 #include "lesson/bounce_heights.h"
+#include "lesson/incline_accelerations.h"
 #include "scene/scene_error.h"
 
 namespace debrisbox {
@@ -9,6 +10,8 @@ const std::vector<LessonMeasureKind>& lesson_measures() {
   static const std::vector<LessonMeasureKind> kinds = {
       {"bounce_heights", "each disk's first rebound height over its drop height, against e_clip^2",
        check_bounce_heights, make_bounce_heights},
+      {"incline_accelerations", "each disk's acceleration down an incline, against rolling (2/3) g sin theta or sliding g (sin theta - mu cos theta)",
+       check_incline_accelerations, make_incline_accelerations},
   };
   return kinds;
 }
