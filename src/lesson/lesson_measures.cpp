@@ -1,6 +1,7 @@
 #include "lesson/lesson_measures.h"
 
 #include "lesson/bounce_heights.h"
+#include "lesson/heap_angle.h"
 #include "lesson/incline_accelerations.h"
 #include "scene/scene_error.h"
 
@@ -12,6 +13,8 @@ const std::vector<LessonMeasureKind>& lesson_measures() {
        check_bounce_heights, make_bounce_heights},
       {"incline_accelerations", "each disk's acceleration down an incline, against rolling (2/3) g sin theta or sliding g (sin theta - mu cos theta)",
        check_incline_accelerations, make_incline_accelerations},
+      {"heap_angle", "the settled heap's angle of repose: the slope of each flank's free surface between 25 % and 75 % of its height",
+       check_heap_angle, make_heap_angle},
   };
   return kinds;
 }
