@@ -218,7 +218,13 @@ void apply_override(json& root, const Override& o, const std::string& file) {
     json* next = nullptr;
     if (node->is_object()) {
       if (last) {
-        (*node)[tok] = value;
+        // null removes the key (JSON merge patch, RFC 7386): `--set /water=null` is the scene without its
+        // water block, the one way an override can take an optional block or a default back out.
+        if (value.is_null()) {
+          node->erase(tok);
+        } else {
+          (*node)[tok] = value;
+        }
         return;
       }
       auto it = node->find(tok);

@@ -28,7 +28,8 @@ Override parse_override(const std::string& text);
 // nesting deeper than 100 levels.
 nlohmann::json parse_scene_json(const std::string& text, const std::string& file);
 
-// Sets the value at o.pointer in `root`, creating missing objects on the way; SceneError when the pointer
+// Sets the value at o.pointer in `root` (a null value removes an object's key instead), creating missing objects
+// on the way; SceneError when the pointer
 // runs into a value that is not an object or array, or an array index out of range.
 void apply_override(nlohmann::json& root, const Override& o, const std::string& file);
 

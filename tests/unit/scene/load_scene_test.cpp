@@ -936,6 +936,21 @@ TEST(SceneOverrides, SetBool) {
   EXPECT_TRUE(s.time.allow_unstable_dt);
 }
 
+// null removes a key (JSON merge patch): the dry case of a wet scene, a field back to its default.
+TEST(SceneOverrides, NullRemovesTheKey) {
+  const Scene wet = load_scene_text(kMinimal, "o.json",
+                                    {parse_override(R"(/water={"density": 1000, "drag_coefficients": [{"cd": 0.7}]})")});
+  EXPECT_TRUE(wet.water.has_value());
+  const Scene dry = load_scene_text(kMinimal, "o.json",
+                                    {parse_override(R"(/water={"density": 1000, "drag_coefficients": [{"cd": 0.7}]})"),
+                                     parse_override("/water=null"), parse_override("/time/output_interval=null"),
+                                     parse_override("/damping=null")});
+  EXPECT_FALSE(dry.water.has_value());
+  EXPECT_EQ(dry.canonical_json, load_scene_text(kMinimal, "o.json").canonical_json);
+  const SceneError e = load_error(kMinimal, {parse_override("/particles/list/0=null")});
+  EXPECT_EQ(e.json_path(), "/particles/list/0");
+}
+
 TEST(SceneOverrides, SetArrayElementAndVector) {
   const Scene s = load_scene_text(kMinimal, "o.json",
                                   {parse_override("/particles/list/0/radius=0.2"), parse_override("/gravity=[0,-1]")});
