@@ -70,7 +70,7 @@ class BounceHeights : public LessonMeasure {
   }
 
  protected:
-  nlohmann::json measured(const Simulation& sim) const override {
+  nlohmann::json measured(const Simulation& sim, const nlohmann::json&) const override {
     const ParticleState& s = sim.state();
     nlohmann::json disks = nlohmann::json::array();
     double worst = 0.0;

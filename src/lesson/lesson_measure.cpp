@@ -31,7 +31,7 @@ void LessonMeasure::summarise(const Simulation& sim, nlohmann::json& summary, nl
   const LessonSettings& l = *scene_.lesson;
   summary["lesson"] = {{"page", l.page},         {"question", l.question}, {"expected", l.expected},
                        {"source", l.source},     {"measure", l.measure},   {"parameters", l.parameters},
-                       {"measured", measured(sim)}};
+                       {"measured", measured(sim, summary)}};
 }
 
 void LessonMeasure::save(BinaryWriter& out) const {

@@ -34,8 +34,11 @@ class LessonMeasure : public Observer {
   void restore(BinaryReader& in) final;
 
  protected:
-  // What the measure found at the end of the run (see above).
-  virtual nlohmann::json measured(const Simulation& sim) const = 0;
+  // What the measure found at the end of the run (see above). `summary` is summary.json as far as it is
+  // written when the lesson is summarised: the run's own blocks (time with dt over the critical step,
+  // watchdog, ...) and those of the observers before it (wall probes, analyses), so that a measure reads a
+  // number the program already computes instead of computing it twice.
+  virtual nlohmann::json measured(const Simulation& sim, const nlohmann::json& summary) const = 0;
   // The measure's own state beyond the table, exactly (CBOR keeps every double).
   virtual nlohmann::json own_state() const = 0;
   virtual void restore_own_state(const nlohmann::json& state) = 0;

@@ -1,6 +1,9 @@
 #include "lesson/lesson_measures.h"
 
 #include "lesson/bounce_heights.h"
+#include "lesson/flow_speed.h"
+#include "lesson/size_segregation.h"
+#include "lesson/step_stability.h"
 #include "scene/scene_error.h"
 
 namespace debrisbox {
@@ -9,6 +12,12 @@ const std::vector<LessonMeasureKind>& lesson_measures() {
   static const std::vector<LessonMeasureKind> kinds = {
       {"bounce_heights", "each disk's first rebound height over its drop height, against e_clip^2",
        check_bounce_heights, make_bounce_heights},
+      {"flow_speed", "the mobile disks' mean velocity along the front direction at a stated time", check_flow_speed,
+       make_flow_speed},
+      {"size_segregation", "the large disks' mean height above the bed minus the small ones', in small diameters",
+       check_size_segregation, make_size_segregation},
+      {"step_stability", "the time step over the critical step, and when the watchdog stopped the run",
+       check_step_stability, make_step_stability},
   };
   return kinds;
 }
