@@ -1,0 +1,114 @@
+# Writes scenes/demos/{when_it_goes_wrong,dry_or_wet,segregation}.json (run from the source tree:
+# python3 scenes/tools/make_flow_demos.py). The segregation layer is listed disk by disk, mixed by a seeded shuffle.
+import json
+contact = {"particle_particle": {"kn": 9e6, "ks": 3e6, "mu": 0.1, "eta_n": 2000.0, "eta_s": 1000.0},
+           "particle_wall": {"kn": 9e6, "ks": 3e6, "mu": 0.1, "restitution": 0.05}}
+water = {"density": 1500, "drag_coefficients": [{"below_radius": 0.5, "cd": 0.7}, {"below_radius": 0.75, "cd": 0.66}, {"cd": 0.8}]}
+g30 = [4.905, -8.495709]
+
+def bumpy_bed(length, every, height, width, start):
+    pts = [[0.0, 12.0], [0.0, 0.0]]
+    x = start
+    while x + width <= length:
+        pts += [[x, 0.0], [x + width / 2, height], [x + width, 0.0]]
+        x += every
+    pts.append([length, 0.0])
+    return pts
+
+def dump(name, d):
+    with open(f"scenes/demos/{name}.json", "w") as f:
+        json.dump(d, f, indent=2)
+        f.write("\n")
+
+# 8: when it goes wrong
+dump("when_it_goes_wrong", {
+  "name": "when_it_goes_wrong",
+  "description": "Teaching demo: 120 log-normal disks (median radius 0.3 m) dropped into a 10 m box with the paper's contact law, but with a time step of 0.015 s, about twice the critical step (time.allow_unstable_dt). The contacts blow up within a second and the watchdog stops the run (exit 3). --set /time/dt=0.00025 is the safe run.",
+  "gravity": [0, -9.81],
+  "material": {"density": 2500},
+  "particles": {"generator": {"region": {"min": [0.0, 0.0], "max": [10.0, 6.0]}, "count": 120, "median_radius": 0.3,
+                               "sigma": 0.25, "min_radius": 0.15, "max_radius": 0.6, "seed": 1}},
+  "geometry": {"walls": [{"name": "box", "points": [[0, 12], [0, 0], [10, 0], [10, 12]], "solid_side": "right"}]},
+  "contact": contact,
+  "time": {"dt": 0.015, "end": 3.0, "output_interval": 0.015, "allow_unstable_dt": True},
+  "output": {"frames": {"fps": 30, "width": 640, "height": 480, "view": "window",
+                        "window": {"min": [-1, -1], "max": [11, 8]}}},
+  "lesson": {
+    "page": "docs/demos/when_it_goes_wrong.md",
+    "question": "What happens when the time step is larger than the critical step?",
+    "expected": "dt / dt_c above 1: the contacts' oscillations grow every step, the overlaps pass the watchdog's limit and the run is stopped (exit 3) within a few contact periods, naming the particle; at dt = 0.00025 s (dt / dt_c about 0.03) the same box settles (exit 0)",
+    "source": "the stability limit of the central-difference integration of a spring, dt_c = 2 sqrt(m/k) (sqrt(1 + zeta^2) - zeta) (README, time step; docs/demos/when_it_goes_wrong.md)",
+    "measure": "step_stability",
+    "parameters": {}
+  }
+})
+
+# 6: dry or wet
+dump("dry_or_wet", {
+  "name": "dry_or_wet",
+  "description": "Teaching demo: 300 log-normal disks (median radius 0.3 m) released from a 15 m by 6 m heap onto the rough 30-degree slope (slope frame, a 1 m bump every 20 m) with the paper's contact law and water drag (eqs. 3-4, Table 1). --set /water=null is the dry avalanche.",
+  "gravity": g30,
+  "material": {"density": 2500},
+  "particles": {"generator": {"region": {"min": [0.5, 0.5], "max": [15.0, 6.5]}, "count": 300, "median_radius": 0.3,
+                               "sigma": 0.25, "min_radius": 0.15, "max_radius": 0.6, "seed": 1}},
+  "geometry": {"walls": [{"name": "slope", "points": bumpy_bed(400.0, 20.0, 1.0, 8.0, 30.0), "solid_side": "right"}]},
+  "contact": contact,
+  "water": water,
+  "time": {"dt": 0.00025, "end": 10.0, "output_interval": 0.05},
+  "domain": {"min": [-20, -50], "max": [420, 100]},
+  "output": {"frames": {"fps": 15, "width": 854, "height": 480, "view": "front", "front_width": 60.0, "rotation": -30.0}},
+  "lesson": {
+    "page": "docs/demos/dry_or_wet.md",
+    "question": "Is a debris flow (with the water between its grains) slower than the same mass of dry rock?",
+    "expected": "the wet flow is slower: its mean velocity at 8 s is well below the dry one's (the paper's Fig. 12 and conclusion 3; the full paper scenes here give wet / dry = 0.72 at 6 s and 0.61 at 10 s)",
+    "source": "Uchida & Hakuno, conclusion (3) and Fig. 12 (../shared/paper); this repository's paper scenes (README, Table of results)",
+    "measure": "flow_speed",
+    "parameters": {"time": 8.0}
+  }
+})
+
+# 9: segregation: bidisperse, rough bed of fixed disks, slope frame; 200 small r=0.15, 50 large r=0.3
+import random
+rnd = random.Random(3)
+L = 80.0
+parts = []
+# rough bed: fixed disks r 0.15 touching along y = 0.15 over the chute
+x = 0.15
+while x < L + 5:
+    parts.append({"position": [round(x, 4), 0.15], "radius": 0.15, "fixed": True})
+    x += 0.3
+# mixed layer: grid of cells 0.62 m, random large/small
+cells = []
+for j in range(6):
+    for i in range(int(12.0 / 0.62)):
+        cells.append((0.5 + 0.62 * i, 0.31 + 0.32 + 0.62 * j))
+rnd.shuffle(cells)
+nlarge = len(cells) // 4
+for k, (cx, cy) in enumerate(cells):
+    if k < nlarge:
+        parts.append({"position": [round(cx, 4), round(cy, 4)], "radius": 0.3})
+    else:
+        for dx in (-0.155, 0.155):
+            for dy in (-0.155, 0.155):
+                parts.append({"position": [round(cx + dx, 4), round(cy + dy, 4)], "radius": 0.15})
+dump("segregation", {
+  "name": "segregation",
+  "description": "Teaching demo: a bidisperse layer (disks of radius 0.15 m and 0.3 m, a quarter of the cells large, mixed at random) sheared down a 25-degree slope over a bed of fixed 0.15 m disks, with the paper's contact law, dry. The large disks rise to the surface (kinetic sieving).",
+  "gravity": [4.146, -8.891],
+  "material": {"density": 2500},
+  "particles": {"list": parts},
+  "geometry": {"walls": [{"name": "bed", "points": [[0.0, 8.0], [0.0, 0.0], [L + 10, 0.0]], "solid_side": "right"}]},
+  "contact": {"particle_particle": {"kn": 9e6, "ks": 3e6, "mu": 0.5, "eta_n": 2000.0, "eta_s": 1000.0},
+              "particle_wall": {"kn": 9e6, "ks": 3e6, "mu": 0.5, "restitution": 0.05}},
+  "time": {"dt": 0.00025, "end": 8.0, "output_interval": 0.05},
+  "domain": {"min": [-5, -5], "max": [L + 20, 40]},
+  "output": {"frames": {"fps": 15, "width": 854, "height": 480, "view": "front", "front_width": 30.0, "rotation": -25.0}},
+  "lesson": {
+    "page": "docs/demos/segregation.md",
+    "question": "In a flow of large and small grains, where do the large ones go?",
+    "expected": "up: the large disks' mean height above the bed minus the small ones', in small diameters, starts near 0 (mixed) and grows positive as the flow shears (kinetic sieving)",
+    "source": "Savage & Lun, J. Fluid Mech. 189, 311-335 (1988); the paper's head concentration of boulders (its Figs 27-31) is the along-flow face of the same sorting",
+    "measure": "size_segregation",
+    "parameters": {"bed": "bed", "split_radius": 0.2, "average_from": 6.0}
+  }
+})
