@@ -7,7 +7,7 @@ water = {"density": 1500, "drag_coefficients": [{"below_radius": 0.5, "cd": 0.7}
 g30 = [4.905, -8.495709]
 
 def bumpy_bed(length, every, height, width, start):
-    pts = [[0.0, 12.0], [0.0, 0.0]]
+    pts = [[0.0, 20.0], [0.0, 0.0]]
     x = start
     while x + width <= length:
         pts += [[x, 0.0], [x + width / 2, height], [x + width, 0.0]]
@@ -23,16 +23,16 @@ def dump(name, d):
 # 8: when it goes wrong
 dump("when_it_goes_wrong", {
   "name": "when_it_goes_wrong",
-  "description": "Teaching demo: 120 log-normal disks (median radius 0.3 m) dropped into a 10 m box with the paper's contact law, but with a time step of 0.015 s, about twice the critical step (time.allow_unstable_dt). The contacts blow up within a second and the watchdog stops the run (exit 3). --set /time/dt=0.00025 is the safe run.",
+  "description": "Teaching demo: 120 log-normal disks (median radius 0.3 m) dropped into a 10 m box from up to 11 m with the paper's contact law, but with a time step of 0.015 s, about twice the critical step (time.allow_unstable_dt). The contacts blow up within a second and the watchdog stops the run (exit 3). --set /time/dt=0.00025 is the safe run.",
   "gravity": [0, -9.81],
   "material": {"density": 2500},
-  "particles": {"generator": {"region": {"min": [0.0, 0.0], "max": [10.0, 6.0]}, "count": 120, "median_radius": 0.3,
+  "particles": {"generator": {"region": {"min": [0.0, 0.0], "max": [10.0, 11.0]}, "count": 120, "median_radius": 0.3,
                                "sigma": 0.25, "min_radius": 0.15, "max_radius": 0.6, "seed": 1}},
-  "geometry": {"walls": [{"name": "box", "points": [[0, 12], [0, 0], [10, 0], [10, 12]], "solid_side": "right"}]},
+  "geometry": {"walls": [{"name": "box", "points": [[0, 16], [0, 0], [10, 0], [10, 16]], "solid_side": "right"}]},
   "contact": contact,
   "time": {"dt": 0.015, "end": 3.0, "output_interval": 0.015, "allow_unstable_dt": True},
   "output": {"frames": {"fps": 30, "width": 640, "height": 480, "view": "window",
-                        "window": {"min": [-1, -1], "max": [11, 8]}}},
+                        "window": {"min": [-1, -1], "max": [11, 12]}}},
   "lesson": {
     "page": "docs/demos/when_it_goes_wrong.md",
     "question": "What happens when the time step is larger than the critical step?",
@@ -46,10 +46,10 @@ dump("when_it_goes_wrong", {
 # 6: dry or wet
 dump("dry_or_wet", {
   "name": "dry_or_wet",
-  "description": "Teaching demo: 300 log-normal disks (median radius 0.3 m) released from a 15 m by 6 m heap onto the rough 30-degree slope (slope frame, a 1 m bump every 20 m) with the paper's contact law and water drag (eqs. 3-4, Table 1). --set /water=null is the dry avalanche.",
+  "description": "Teaching demo: 300 log-normal disks (median radius 0.3 m) released from a loose 15 m by 14 m heap onto the rough 30-degree slope (slope frame, a 1 m bump every 20 m) with the paper's contact law and water drag (eqs. 3-4, Table 1). --set /water=null is the dry avalanche.",
   "gravity": g30,
   "material": {"density": 2500},
-  "particles": {"generator": {"region": {"min": [0.5, 0.5], "max": [15.0, 6.5]}, "count": 300, "median_radius": 0.3,
+  "particles": {"generator": {"region": {"min": [0.5, 0.5], "max": [15.0, 14.5]}, "count": 300, "median_radius": 0.3,
                                "sigma": 0.25, "min_radius": 0.15, "max_radius": 0.6, "seed": 1}},
   "geometry": {"walls": [{"name": "slope", "points": bumpy_bed(400.0, 20.0, 1.0, 8.0, 30.0), "solid_side": "right"}]},
   "contact": contact,
@@ -97,7 +97,8 @@ dump("segregation", {
   "gravity": [4.146, -8.891],
   "material": {"density": 2500},
   "particles": {"list": parts},
-  "geometry": {"walls": [{"name": "bed", "points": [[0.0, 8.0], [0.0, 0.0], [L + 10, 0.0]], "solid_side": "right"}]},
+  "geometry": {"walls": [{"name": "back", "points": [[0.0, 8.0], [0.0, 0.0]], "solid_side": "right"},
+                         {"name": "bed", "points": [[0.0, 0.0], [L + 10, 0.0]], "solid_side": "right"}]},
   "contact": {"particle_particle": {"kn": 9e6, "ks": 3e6, "mu": 0.5, "eta_n": 2000.0, "eta_s": 1000.0},
               "particle_wall": {"kn": 9e6, "ks": 3e6, "mu": 0.5, "restitution": 0.05}},
   "time": {"dt": 0.00025, "end": 8.0, "output_interval": 0.05},

@@ -2,8 +2,9 @@
 // paper's water drag and once without it (--set /water=null). Each run's lesson value is its mean velocity
 // along the slope at 8 s; the lesson's number is their ratio, wet / dry. The paper (conclusion 3, Fig. 12)
 // says only "less velocity"; the full paper scenes here give 0.72 at 6 s and 0.61 at 10 s. The bound below
-// (wet at most 0.85 of dry) is a margin set from this demo's runs (see the page), far enough from 1 that a
-// drag term switched off or a wrong sign fails it, and not so tight that a change of seed or step would.
+// (wet at most 0.85 of dry) is a margin from this demo's runs (wet 16.7 m/s, dry 25.7 m/s at 8 s: 0.65), far
+// enough from 1 that a drag term switched off or of the wrong sign fails it, and 0.2 above the measured
+// ratio so that a change of seed or step (the paper scenes' 0.61-0.72 span) does not.
 #include "demo_fixture.h"
 
 namespace debrisbox::testing {
