@@ -42,7 +42,7 @@ class HeapAngle : public LessonMeasure {
   }
 
  protected:
-  nlohmann::json measured(const Simulation& sim) const override {
+  nlohmann::json measured(const Simulation& sim, const nlohmann::json&) const override {
     const ParticleState& s = sim.state();
     const Profile p = profile(s);
     double vmax = 0.0;

@@ -67,7 +67,7 @@ class InclineAccelerations : public LessonMeasure {
   }
 
  protected:
-  nlohmann::json measured(const Simulation& sim) const override {
+  nlohmann::json measured(const Simulation& sim, const nlohmann::json&) const override {
     const ParticleState& s = sim.state();
     const double theta = std::atan2(sin_, cos_);
     nlohmann::json disks = nlohmann::json::array();

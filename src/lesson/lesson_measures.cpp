@@ -3,6 +3,9 @@
 #include "lesson/bounce_heights.h"
 #include "lesson/heap_angle.h"
 #include "lesson/incline_accelerations.h"
+#include "lesson/flow_speed.h"
+#include "lesson/size_segregation.h"
+#include "lesson/step_stability.h"
 #include "scene/scene_error.h"
 
 namespace debrisbox {
@@ -15,6 +18,12 @@ const std::vector<LessonMeasureKind>& lesson_measures() {
        check_incline_accelerations, make_incline_accelerations},
       {"heap_angle", "the settled heap's angle of repose: the slope of each flank's free surface between 25 % and 75 % of its height",
        check_heap_angle, make_heap_angle},
+      {"flow_speed", "the mobile disks' mean velocity along the front direction at a stated time", check_flow_speed,
+       make_flow_speed},
+      {"size_segregation", "the large disks' mean height above the bed minus the small ones', in small diameters",
+       check_size_segregation, make_size_segregation},
+      {"step_stability", "the time step over the critical step, and when the watchdog stopped the run",
+       check_step_stability, make_step_stability},
   };
   return kinds;
 }
