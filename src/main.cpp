@@ -9,6 +9,7 @@
 #include "app/check_scene.h"
 #include "app/compare_runs.h"
 #include "app/render_run.h"
+#include "app/run_report.h"
 #include "app/run_scene.h"
 #include "app/sweep_command.h"
 #include "app/verify_command.h"
@@ -38,6 +39,8 @@ struct Commands {
   CLI::App* compare = nullptr;
   std::string run_a, run_b;
   double compare_every = 2.0;
+  CLI::App* report = nullptr;
+  std::string report_dir;
   CLI::App* render = nullptr;
   RenderOptions render_options;
   CLI::App* sweep = nullptr;
@@ -94,6 +97,11 @@ void add_compare_command(CLI::App& app, Commands& c) {
   c.compare->add_option("--every", c.compare_every, "interval of the velocity table (s)");
 }
 
+void add_report_command(CLI::App& app, Commands& c) {
+  c.report = app.add_subcommand("report", "write RUN/report.html: one page of a finished run, for reading offline");
+  c.report->add_option("run", c.report_dir, "output folder of a finished run")->required()->check(CLI::ExistingDirectory);
+}
+
 void add_render_command(CLI::App& app, Commands& c) {
   c.render = app.add_subcommand("render", "draw a finished run's frames again, without simulating");
   RenderOptions& o = c.render_options;
@@ -146,6 +154,7 @@ int dispatch(const CLI::App& app, Commands& c) {
   }
   if (*c.bench) return bench_command(c.bench_options);
   if (*c.compare) return compare_command(c.run_a, c.run_b, c.compare_every);
+  if (*c.report) return report_command(c.report_dir);
   if (*c.render) return render_command(c.render_options);
   if (*c.sweep) {
     if (c.sweep_jobs->count() > 0) c.sweep_options.jobs = c.jobs;
@@ -170,6 +179,7 @@ int main(int argc, char** argv) {
   add_check_command(app, commands);
   add_bench_command(app, commands);
   add_compare_command(app, commands);
+  add_report_command(app, commands);
   add_render_command(app, commands);
   add_sweep_command(app, commands);
   add_verify_command(app, commands);
