@@ -15,7 +15,9 @@
 #include "app/interrupt.h"
 #include "app/output_folder.h"
 #include "app/progress.h"
+#include "app/chain_overrides.h"
 #include "app/resume.h"
+#include "app/run_report.h"
 #include "app/run_loop.h"
 #include "app/scene_plan.h"
 #include "common/format.h"
@@ -46,6 +48,7 @@ struct RunRequest {
   bool top = true;                    // the scene asked for (not a prerequisite)
   bool render = true;                 // frames, video and plots
   double checkpoint_every = 60.0;     // s of wall time: the scene asked for's, for its prerequisites too
+  std::vector<std::string> sets;      // the --set overrides as given (the scene asked for's summary records them)
 
   const Scene& scene() const { return plan->chain[index]; }
   const std::string& hash() const { return plan->hashes[index]; }
@@ -241,6 +244,7 @@ nlohmann::json summary_json(const RunRequest& req, const Simulation& sim, const 
   summary["program"] = "debrisbox";
   summary["version"] = kVersion;
   summary["scene"] = {{"name", scene.name}, {"file", scene.file}, {"hash", req.hash()}};
+  if (req.top) summary["scene"]["overrides"] = req.sets;
   if (scene.start) summary["scene"]["start"] = {{"from", scene.start->from}, {"at", scene.start->at}};
   const ParticleState& s = sim.state();
   summary["particles"] = {{"count", s.size()}, {"alive", sim.alive_count()}, {"removed", sim.removed()},
@@ -324,6 +328,16 @@ void make_plots(const RunRequest& req) {
   }
 }
 
+// The run's page (app/run_report.h), after its plots; a failure costs the page, not the run.
+void make_report(const RunRequest& req) {
+  try {
+    const fs::path page = write_run_report(req.out_dir);
+    if (!req.quiet) std::printf("report: %s\n", page.string().c_str());
+  } catch (const std::exception& e) {
+    std::cerr << "warning: no report: " << e.what() << "\n";
+  }
+}
+
 // A run stopped by SIGINT/SIGTERM: its rolling checkpoint says where to continue.
 int report_interrupted(const RunRequest& req, const RunLoop& loop, const RunResult& result, const Simulation& sim) {
   const fs::path ckpt = CheckpointPolicy::rolling_file(loop.checkpoints().dir());
@@ -362,6 +376,7 @@ int finish_run(const RunRequest& req, RunLoop& loop, const RunResult& result, co
     return kExitWatchdog;
   }
   if (req.top && !req.quiet) print_result(req, sim, result, summary);
+  if (req.top && req.render && req.scene().output.frames) make_report(req);
   return kExitDone;
 }
 
@@ -427,6 +442,7 @@ RunRequest top_request(const RunOptions& options, const ScenePlan& plan) {
   req.quiet = options.quiet;
   req.render = !options.no_render;
   req.checkpoint_every = scene.output.checkpoint_every;
+  for (const Override& o : options.overrides) req.sets.push_back(override_text(o));
   const double start = scene.start ? scene.start->at : 0.0;
   if (options.until) {
     if (!(*options.until > start)) {
