@@ -153,6 +153,8 @@ TEST(Resume, SigtermWritesACheckpointAndExits143) {
   nlohmann::json a = results_of(dir / "ref/summary.json"), b = results_of(dir / "run/summary.json");
   a["settings"]["output"].erase("checkpoint_every");
   b["settings"]["output"].erase("checkpoint_every");
+  a["scene"].erase("overrides");  // the --set given, which the report repeats: here only the run's has one
+  b["scene"].erase("overrides");
   EXPECT_EQ(a, b);
   EXPECT_EQ(slurp(dir / "ref/snapshots.bin"), slurp(dir / "run/snapshots.bin"));
   EXPECT_EQ(slurp(dir / "ref/checkpoints/final.ckpt"), slurp(dir / "run/checkpoints/final.ckpt"));
