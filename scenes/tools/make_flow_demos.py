@@ -1,4 +1,4 @@
-# Writes scenes/demos/{when_it_goes_wrong,dry_or_wet,segregation}.json (run from the source tree:
+# Writes scenes/demos/{when_it_goes_wrong,dry_or_wet,hitting_a_wall,segregation}.json (run from the source tree:
 # python3 scenes/tools/make_flow_demos.py). The segregation layer is listed disk by disk, mixed by a seeded shuffle.
 import json
 contact = {"particle_particle": {"kn": 9e6, "ks": 3e6, "mu": 0.1, "eta_n": 2000.0, "eta_s": 1000.0},
@@ -64,6 +64,40 @@ dump("dry_or_wet", {
     "source": "Uchida & Hakuno, conclusion (3) and Fig. 12 (../shared/paper); this repository's paper scenes (README, Table of results)",
     "measure": "flow_speed",
     "parameters": {"time": 8.0}
+  }
+})
+
+# 7: hitting a wall: dry_or_wet's heap on a plain 30-degree slope against a world-vertical 30 m wall 50 m down
+# it (slope frame: the world's up is (-sin 30, cos 30)); the design estimate's section is 15 m upstream of the
+# wall's base, 10 m each way (analysis/wall_load_estimate.h), i.e. 25-45 m: downstream of the heap's start.
+W, HW = 50.0, 30.0
+dump("hitting_a_wall", {
+  "name": "hitting_a_wall",
+  "description": "Teaching demo: 300 log-normal disks (median radius 0.3 m) released from a loose 15 m by 14 m heap onto a 30-degree slope (slope frame) with the paper's contact law and water drag, against a world-vertical 30 m wall 50 m down the slope whose element forces are recorded (a small Figs 14-18). The lesson compares the wall's peak and mean normal force with the design estimate rho v^2 h of the flow arriving 15 m upstream.",
+  "gravity": g30,
+  "material": {"density": 2500},
+  "particles": {"generator": {"region": {"min": [0.5, 0.5], "max": [15.0, 14.5]}, "count": 300, "median_radius": 0.3,
+                               "sigma": 0.25, "min_radius": 0.15, "max_radius": 0.6, "seed": 1}},
+  "geometry": {"walls": [{"name": "slope", "points": [[0.0, 20.0], [0.0, 0.0], [W + 20.0, 0.0]], "solid_side": "right"},
+                         {"name": "wall", "points": [[W, 0.0], [round(W - 0.5 * HW, 6), round(0.8660254 * HW, 6)]],
+                          "record_forces": True, "element_length": 1.0, "solid_side": "right"}]},
+  "contact": contact,
+  "water": water,
+  "time": {"dt": 0.00025, "end": 8.0, "output_interval": 0.05},
+  "domain": {"min": [-20, -50], "max": [W + 40, 60]},
+  "output": {"frames": {"fps": 15, "width": 854, "height": 480, "view": "window", "rotation": -30.0,
+                        "window": {"min": [5, -5], "max": [60, 30]}, "force_vectors": True}},
+  "analysis": {"bed": "slope", "flow_direction": [1, 0]},
+  # as the paper's wall_impact scene: the stiffness is the paper's, and a dry front's blows on the wall push
+  # single contacts past the default 0.8 of a radius without the run going unstable
+  "watchdog": {"max_overlap_ratio": 1.8},
+  "lesson": {
+    "page": "docs/demos/hitting_a_wall.md",
+    "question": "How hard does a debris flow hit a rigid wall, against the design load rho v^2 h?",
+    "expected": "the time-averaged load after the impact is of the order of the estimate (mean / F between 0.3 and 3) and the peak is above it (peak / F > 1): the estimate is a steady momentum flux, while the grains arrive in blows; the paper's full-size scenes here give peak / F of about 13-17",
+    "source": "Uchida & Hakuno, Figs 14-18 (../shared/paper); the momentum flux of a flow stopped by a wall, F = rho v^2 h per unit width (alpha of order 1 to a few in design practice, e.g. the review of Hübl et al. 2009); this repository's wall_impact scene (README, table of results)",
+    "measure": "wall_load",
+    "parameters": {"wall": "wall"}
   }
 })
 

@@ -4,6 +4,7 @@
 #include "lesson/flow_speed.h"
 #include "lesson/size_segregation.h"
 #include "lesson/step_stability.h"
+#include "lesson/wall_load.h"
 #include "scene/scene_error.h"
 
 namespace debrisbox {
@@ -18,6 +19,8 @@ const std::vector<LessonMeasureKind>& lesson_measures() {
        check_size_segregation, make_size_segregation},
       {"step_stability", "the time step over the critical step, and when the watchdog stopped the run",
        check_step_stability, make_step_stability},
+      {"wall_load", "a wall's peak (and mean after impact) normal force over the design estimate rho v^2 h upstream",
+       check_wall_load, make_wall_load},
   };
   return kinds;
 }
