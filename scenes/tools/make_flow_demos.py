@@ -101,49 +101,55 @@ dump("hitting_a_wall", {
   }
 })
 
-# 9: segregation: bidisperse, rough bed of fixed disks, slope frame; 200 small r=0.15, 50 large r=0.3
-import random
+# 9: segregation: a steadily sheared dense bidisperse layer. Disks of radius 0.15 m and 0.3 m (size ratio 2),
+# a quarter of the cells large (a quarter of the area, so of the mass); 8 rows of 0.62 m cells, ~5 m = 16
+# small diameters deep, 48 m long, over a rough bed of fixed 0.15 m disks on a long chute, slope frame.
+# Angle: ANGLE degrees, near the mix's angle of friction so that the layer flows without accelerating much.
+import math, os, random
+ANGLE = float(os.environ.get("SEG_ANGLE", "23"))
 rnd = random.Random(3)
-L = 80.0
+L, LAYER, ROWS = 300.0, 48.0, 8
 parts = []
-# rough bed: fixed disks r 0.15 touching along y = 0.15 over the chute
 x = 0.15
 while x < L + 5:
     parts.append({"position": [round(x, 4), 0.15], "radius": 0.15, "fixed": True})
     x += 0.3
-# mixed layer: grid of cells 0.62 m, random large/small
+# in every row, one cell of each run of four along it is large, chosen at random: mixed at every height and
+# along the layer, so that any window of it starts with a difference of ~0
 cells = []
-for j in range(6):
-    for i in range(int(12.0 / 0.62)):
-        cells.append((0.5 + 0.62 * i, 0.31 + 0.32 + 0.62 * j))
-rnd.shuffle(cells)
-nlarge = len(cells) // 4
-for k, (cx, cy) in enumerate(cells):
-    if k < nlarge:
+for j in range(ROWS):
+    n = int(LAYER / 0.62)
+    for i0 in range(0, n - n % 4, 4):
+        pick = rnd.randrange(4)
+        cells += [((0.5 + 0.62 * i, 0.31 + 0.32 + 0.62 * j), i - i0 == pick) for i in range(i0, i0 + 4)]
+    cells += [((0.5 + 0.62 * i, 0.31 + 0.32 + 0.62 * j), False) for i in range(n - n % 4, n)]
+for (cx, cy), large in cells:
+    if large:
         parts.append({"position": [round(cx, 4), round(cy, 4)], "radius": 0.3})
     else:
         for dx in (-0.155, 0.155):
             for dy in (-0.155, 0.155):
                 parts.append({"position": [round(cx + dx, 4), round(cy + dy, 4)], "radius": 0.15})
+gseg = [round(9.81 * math.sin(math.radians(ANGLE)), 4), round(-9.81 * math.cos(math.radians(ANGLE)), 4)]
 dump("segregation", {
   "name": "segregation",
-  "description": "Teaching demo: a bidisperse layer (disks of radius 0.15 m and 0.3 m, a quarter of the cells large, mixed at random) sheared down a 25-degree slope over a bed of fixed 0.15 m disks, with the paper's contact law, dry. The large disks rise to the surface (kinetic sieving).",
-  "gravity": [4.146, -8.891],
+  "description": f"Teaching demo: a dense bidisperse layer (disks of radius 0.15 m and 0.3 m, a quarter of the cells large, mixed at random; 48 m long, about 16 small diameters deep) sheared down a {ANGLE:g}-degree slope, near the mix's angle of friction, over a bed of fixed 0.15 m disks, with the paper's contact law (mu 0.5), dry. The lesson is measured in the middle half of the layer, away from its spreading front and tail: the large disks rise (kinetic sieving).",
+  "gravity": gseg,
   "material": {"density": 2500},
   "particles": {"list": parts},
   "geometry": {"walls": [{"name": "back", "points": [[0.0, 8.0], [0.0, 0.0]], "solid_side": "right"},
                          {"name": "bed", "points": [[0.0, 0.0], [L + 10, 0.0]], "solid_side": "right"}]},
   "contact": {"particle_particle": {"kn": 9e6, "ks": 3e6, "mu": 0.5, "eta_n": 2000.0, "eta_s": 1000.0},
               "particle_wall": {"kn": 9e6, "ks": 3e6, "mu": 0.5, "restitution": 0.05}},
-  "time": {"dt": 0.00025, "end": 8.0, "output_interval": 0.05},
+  "time": {"dt": 0.00025, "end": 12.0, "output_interval": 0.05},
   "domain": {"min": [-5, -5], "max": [L + 20, 40]},
-  "output": {"frames": {"fps": 15, "width": 854, "height": 480, "view": "front", "front_width": 30.0, "rotation": -25.0}},
+  "output": {"frames": {"fps": 15, "width": 854, "height": 480, "view": "front", "front_width": 60.0, "rotation": -ANGLE}},
   "lesson": {
     "page": "docs/demos/segregation.md",
     "question": "In a flow of large and small grains, where do the large ones go?",
     "expected": "up: the large disks' mean height above the bed minus the small ones', in small diameters, starts near 0 (mixed) and grows positive as the flow shears (kinetic sieving)",
     "source": "Savage & Lun, J. Fluid Mech. 189, 311-335 (1988); the paper's head concentration of boulders (its Figs 27-31) is the along-flow face of the same sorting",
     "measure": "size_segregation",
-    "parameters": {"bed": "bed", "split_radius": 0.2, "average_from": 6.0}
+    "parameters": {"bed": "bed", "split_radius": 0.2, "average_from": 9.0, "middle_fraction": 0.5}
   }
 })
