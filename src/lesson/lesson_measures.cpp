@@ -1,6 +1,8 @@
 #include "lesson/lesson_measures.h"
 
 #include "lesson/bounce_heights.h"
+#include "lesson/discharge_rate.h"
+#include "lesson/runout.h"
 #include "scene/scene_error.h"
 
 namespace debrisbox {
@@ -9,6 +11,10 @@ const std::vector<LessonMeasureKind>& lesson_measures() {
   static const std::vector<LessonMeasureKind> kinds = {
       {"bounce_heights", "each disk's first rebound height over its drop height, against e_clip^2",
        check_bounce_heights, make_bounce_heights},
+      {"runout", "a collapsed column's runout (L_inf - L0) / L0 against its aspect ratio H0 / L0",
+       check_runout, make_runout},
+      {"discharge_rate", "a silo's discharge rate W (kg/(m s)) through its outlet, against Beverloo's 2D law",
+       check_discharge_rate, make_discharge_rate},
   };
   return kinds;
 }
