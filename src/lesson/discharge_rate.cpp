@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "scene/scene_error.h"
 
@@ -107,7 +109,32 @@ class DischargeRate : public LessonMeasure {
       if (times_[j] < skip_ || passed_[j] > to_fraction_ * m0_) continue;
       ss += std::pow(passed_[j] - (intercept + slope * times_[j]), 2);
     }
+    // Steadiness: the rate in each quarter of the window. A clog stops the flow (the last quarter passes
+    // almost nothing); an intermittent flow (arches that form and break) makes the quarters differ widely.
+    std::vector<double> quarters;
+    for (int q = 0; q < 4; ++q) {
+      const double a = first + (last - first) * q / 4.0, b = first + (last - first) * (q + 1) / 4.0;
+      double qn = 0, qt = 0, qm = 0, qtt = 0, qtm = 0;
+      for (std::size_t j = 0; j < times_.size(); ++j) {
+        if (times_[j] < a - 1e-9 || times_[j] > b + 1e-9 || times_[j] < skip_ || passed_[j] > to_fraction_ * m0_)
+          continue;
+        qn += 1, qt += times_[j], qm += passed_[j], qtt += times_[j] * times_[j], qtm += times_[j] * passed_[j];
+      }
+      quarters.push_back(qn >= 2 ? (qn * qtm - qt * qm) / (qn * qtt - qt * qt) : std::nan(""));
+    }
+    double qmin = INFINITY, qmax = -INFINITY, qsum = 0, qss = 0;
+    for (double r : quarters) qmin = std::min(qmin, r), qmax = std::max(qmax, r), qsum += r, qss += r * r;
+    const double qmean = qsum / 4.0, qsd = std::sqrt(std::max(0.0, qss / 4.0 - qmean * qmean));
+    std::string flow = "steady";
+    if (!(slope > 0.0) || !(quarters.back() > 0.1 * slope)) {
+      flow = "clogged";
+    } else if (!(qmin > 0.6 * slope) || !(qmax < 1.4 * slope)) {
+      flow = "intermittent";
+    }
     m["value"] = slope;
+    m["flow"] = flow;
+    m["quarter_rates"] = quarters;
+    m["rate_standard_error"] = qsd / std::sqrt(3.0);
     m["window_s"] = {first, last};
     m["fit_rms_kg_per_m"] = std::sqrt(ss / n);
     m["beverloo_C_with_k_2.2"] = d_ > 0 && D > 2.2 * d_ ? slope / (rho_b_ * std::sqrt(g) * std::pow(D - 2.2 * d_, 1.5))
