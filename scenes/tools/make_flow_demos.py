@@ -143,7 +143,10 @@ dump("segregation", {
               "particle_wall": {"kn": 9e6, "ks": 3e6, "mu": 0.5, "restitution": 0.05}},
   "time": {"dt": 0.00025, "end": 12.0, "output_interval": 0.05},
   "domain": {"min": [-5, -5], "max": [L + 20, 40]},
-  "output": {"frames": {"fps": 15, "width": 854, "height": 480, "view": "front", "front_width": 60.0, "rotation": -ANGLE}},
+  # Small disks light blue, large ones orange (the paper's classes would draw both alike), seen in a close-up of
+  # the front half of the layer.
+  "output": {"frames": {"fps": 15, "width": 854, "height": 480, "view": "front", "front_width": 40.0, "rotation": -ANGLE,
+                        "radius_classes": [0.2, 0.25]}},
   "lesson": {
     "page": "docs/demos/segregation.md",
     "question": "In a flow of large and small grains, where do the large ones go?",

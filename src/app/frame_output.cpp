@@ -103,6 +103,7 @@ FrameOutput::FrameOutput(const Scene& scene, fs::path out_dir, Vec2d dir, double
       front_direction_(dir) {
   // The generator's boulders, and only they, form the last class (log-normal radii are clipped below them).
   classes_.boulder_radius = boulder_radius;
+  classes_.upper = settings_.radius_classes;
   every_ = std::max<std::int64_t>(1, std::llround(1.0 / (settings_.fps * scene.time.dt)));
   video_ = settings_.video ? out_dir_ / (scene.name + ".mp4") : fs::path();
 }

@@ -48,6 +48,7 @@ SavedRun read_saved_run(const fs::path& run) {
   // The run's own frame settings (its effective scene, validated as a scene's), if it had frames.
   const auto& out = settings.value("output", nlohmann::json::object());
   if (out.contains("frames")) saved.frames = frame_settings_from_json(out, (run / "summary.json").string());
+  saved.classes.upper = saved.frames.radius_classes;
   SnapshotArchiveReader reader(run / "snapshots.bin");
   int top = 0;
   double boulder = 0.0;

@@ -7,6 +7,8 @@
 #include "lesson/size_segregation.h"
 #include "lesson/step_stability.h"
 #include "lesson/wall_load.h"
+#include "lesson/discharge_rate.h"
+#include "lesson/runout.h"
 #include "scene/scene_error.h"
 
 namespace debrisbox {
@@ -27,6 +29,10 @@ const std::vector<LessonMeasureKind>& lesson_measures() {
        check_step_stability, make_step_stability},
       {"wall_load", "a wall's peak (and mean after impact) normal force over the design estimate rho v^2 h upstream",
        check_wall_load, make_wall_load},
+      {"runout", "a collapsed column's runout (L_inf - L0) / L0 against its aspect ratio H0 / L0",
+       check_runout, make_runout},
+      {"discharge_rate", "a silo's discharge rate W (kg/(m s)) through its outlet, against Beverloo's 2D law",
+       check_discharge_rate, make_discharge_rate},
   };
   return kinds;
 }

@@ -242,7 +242,7 @@ const JsonReader::Keys kOutputKeys = {"series", "checkpoints", "checkpoint_every
 // `output.frames` of an `output` object (which must have it).
 FrameSettings read_frame_settings(const JsonReader& o) {
   const JsonReader f = o.object("frames", {"fps", "width", "height", "colour", "velocity_vectors", "force_vectors",
-                                           "view", "front_width", "window", "rotation", "video"});
+                                           "view", "front_width", "window", "rotation", "video", "radius_classes"});
   FrameSettings fr;
   fr.fps = f.number_or("fps", fr.fps, NumberRule::positive(), "frames per simulated second");
   fr.width = static_cast<int>(f.integer_or("width", fr.width, IntRule::int_at_least(16)));
@@ -269,6 +269,18 @@ FrameSettings read_frame_settings(const JsonReader& o) {
   }
   fr.rotation = f.number_or("rotation", 0.0, NumberRule::any(), "degrees");
   fr.video = f.boolean_or("video", true);
+  // Written to the effective scene only when given, so that the scenes before it keep their hash.
+  if (f.has("radius_classes")) {
+    fr.radius_classes.clear();
+    const std::vector<JsonReader> bounds = f.child("radius_classes").as_array(1, "radius bounds");
+    if (bounds.size() > 2) f.child("radius_classes").fail("one or two radius bounds (m): the frames have three colours for disks");
+    for (const JsonReader& c : bounds) {
+      fr.radius_classes.push_back(c.as_number(fr.radius_classes.empty()
+                                                  ? NumberRule::positive()
+                                                  : NumberRule::greater_than(fr.radius_classes.back(), "the previous bound"),
+                                              "m"));
+    }
+  }
   return fr;
 }
 

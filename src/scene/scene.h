@@ -208,6 +208,9 @@ struct FrameSettings {
   double front_width = 150.0;   // m shown across a front-following close-up
   Vec2d window_min, window_max; // m, View::window
   double rotation = 0.0;        // degrees: turns the scene's frame before drawing (slope frame -> world)
+  // m, ascending upper bounds of the radius colour classes but the last (render/radius_classes.h): the paper's
+  // drag classes by default; a demo of small disks names its own
+  std::vector<double> radius_classes{0.5, 0.75};
   bool video = true;            // <scene>.mp4 next to the frames
 };
 
