@@ -52,37 +52,64 @@ ContactDetector::ContactDetector(const std::vector<WallSegment>& segments, doubl
       pair_init_(std::move(pair_init)),
       wall_init_(std::move(wall_init)) {
   bp_->owner = this;
-  for (std::size_t k = 0; k < segments.size(); ++k) {
-    const WallSegment& s = segments[k];
-    b2AABB box;
-    box.lowerBound.Set(floor_float(std::min(s.ax, s.bx())), floor_float(std::min(s.ay, s.by())));
-    box.upperBound.Set(ceil_float(std::max(s.ax, s.bx())), ceil_float(std::max(s.ay, s.by())));
-    segment_proxy_.push_back(bp_->tree.CreateProxy(box, segment_tag(k)));
-  }
+  pending_segments_ = segments;
 }
+
+void ContactDetector::set_box(double x0, double y0, double x1, double y1, float box[4]) const {
+  box[0] = floor_float(x0 * scale_);
+  box[1] = floor_float(y0 * scale_);
+  box[2] = ceil_float(x1 * scale_);
+  box[3] = ceil_float(y1 * scale_);
+}
+
+namespace {
+
+constexpr double kMinBroadPhaseRadius = 0.1;  // Box2D units: its box padding, b2_aabbExtension
+
+b2AABB aabb(const float b[4]) {
+  b2AABB box;
+  box.lowerBound.Set(b[0], b[1]);
+  box.upperBound.Set(b[2], b[3]);
+  return box;
+}
+
+// See ContactDetector::scale_.
+double broad_phase_scale(const ParticleState& state) {
+  double r_min = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < state.size(); ++i) {
+    if (state.alive[i]) r_min = std::min(r_min, state.radius[i]);
+  }
+  double scale = 1.0;
+  while (scale * r_min < kMinBroadPhaseRadius && scale < 0x1p20) scale *= 2.0;
+  return scale;
+}
+
+}  // namespace
 
 ContactDetector::~ContactDetector() = default;
 
 void ContactDetector::tight_box(const ParticleState& s, std::size_t i, float box[4]) const {
   const double r = s.radius[i] + reach_ + kSlack;
-  box[0] = floor_float(s.x[i] - r);
-  box[1] = floor_float(s.y[i] - r);
-  box[2] = ceil_float(s.x[i] + r);
-  box[3] = ceil_float(s.y[i] + r);
+  set_box(s.x[i] - r, s.y[i] - r, s.x[i] + r, s.y[i] + r, box);
 }
 
 void ContactDetector::insert_particles(const ParticleState& state) {
   state_ = &state;
+  scale_ = broad_phase_scale(state);
+  for (std::size_t k = 0; k < pending_segments_.size(); ++k) {
+    const WallSegment& s = pending_segments_[k];
+    float b[4];
+    set_box(std::min(s.ax, s.bx()), std::min(s.ay, s.by()), std::max(s.ax, s.bx()), std::max(s.ay, s.by()), b);
+    segment_proxy_.push_back(bp_->tree.CreateProxy(aabb(b), segment_tag(k)));
+  }
+  pending_segments_.clear();
   proxy_.assign(state.size(), -1);
   moved_.assign(state.size(), 0);
   for (std::size_t i = 0; i < state.size(); ++i) {
     if (!state.alive[i]) continue;
     float b[4];
     tight_box(state, i, b);
-    b2AABB box;
-    box.lowerBound.Set(b[0], b[1]);
-    box.upperBound.Set(b[2], b[3]);
-    proxy_[i] = bp_->tree.CreateProxy(box, particle_tag(i));
+    proxy_[i] = bp_->tree.CreateProxy(aabb(b), particle_tag(i));
   }
   // New proxies are buffered as moved: this first pass finds every initial candidate.
   bp_->tree.UpdatePairs(bp_.get());
@@ -130,20 +157,19 @@ void ContactDetector::update(const ParticleState& state, double dt) {
     if (!state.alive[i] || state.fixed[i]) continue;
     // Containment is tested in double against the float fat box (exactly representable in double), so
     // no rounding is needed on this per-step path; only a proxy that moves gets an outward-rounded box.
+    // (In broad-phase units: the scale is a power of two, so scaling is exact.)
     const b2AABB& fat = bp_->tree.GetFatAABB(proxy_[i]);
     const double r = state.radius[i] + reach_ + kSlack;
-    if (fat.lowerBound.x <= state.x[i] - r && fat.lowerBound.y <= state.y[i] - r &&
-        state.x[i] + r <= fat.upperBound.x && state.y[i] + r <= fat.upperBound.y) {
+    const double s = scale_;
+    if (fat.lowerBound.x <= (state.x[i] - r) * s && fat.lowerBound.y <= (state.y[i] - r) * s &&
+        (state.x[i] + r) * s <= fat.upperBound.x && (state.y[i] + r) * s <= fat.upperBound.y) {
       continue;
     }
     float b[4];
     tight_box(state, i, b);
-    b2AABB box;
-    box.lowerBound.Set(b[0], b[1]);
-    box.upperBound.Set(b[2], b[3]);
-    const b2Vec2 displacement(static_cast<float>(state.vx[i] * lookahead),
-                              static_cast<float>(state.vy[i] * lookahead));
-    bp_->tree.MoveProxy(proxy_[i], box, displacement);
+    const b2Vec2 displacement(static_cast<float>(state.vx[i] * lookahead * s),
+                              static_cast<float>(state.vy[i] * lookahead * s));
+    bp_->tree.MoveProxy(proxy_[i], aabb(b), displacement);
     moved_[i] = 1;
     moved_list_.push_back(static_cast<std::int32_t>(i));
   }
@@ -184,9 +210,10 @@ void ContactDetector::update(const ParticleState& state, double dt) {
 void ContactDetector::add_swept_segments(const ParticleState& state, std::size_t i, double dt) {
   const double r = state.radius[i] + reach_ + kSlack;
   const double x0 = state.x[i] - dt * state.vx[i], y0 = state.y[i] - dt * state.vy[i];
-  b2AABB path;
-  path.lowerBound.Set(floor_float(std::min(x0, state.x[i]) - r), floor_float(std::min(y0, state.y[i]) - r));
-  path.upperBound.Set(ceil_float(std::max(x0, state.x[i]) + r), ceil_float(std::max(y0, state.y[i]) + r));
+  float p[4];
+  set_box(std::min(x0, state.x[i]) - r, std::min(y0, state.y[i]) - r, std::max(x0, state.x[i]) + r,
+          std::max(y0, state.y[i]) + r, p);
+  const b2AABB path = aabb(p);
   struct Collect {
     const b2BroadPhase* tree;
     ContactDetector* self;

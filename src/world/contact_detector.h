@@ -62,7 +62,7 @@ class ContactDetector {
   ContactDetector(const ContactDetector&) = delete;
   ContactDetector& operator=(const ContactDetector&) = delete;
 
-  // Creates proxies for every alive particle (call once, after the state is set).
+  // Creates proxies for every alive particle and every wall segment (call once, after the state is set).
   void insert_particles(const ParticleState& state);
   // Removes a particle (it left the domain) and every slot that names it.
   void remove_particle(std::int32_t i);
@@ -86,8 +86,18 @@ class ContactDetector {
   void tight_box(const ParticleState& s, std::size_t i, float box[4]) const;
   void add_swept_segments(const ParticleState& state, std::size_t i, double dt);
 
+  // The box of [x0, x1] x [y0, y1] (m) in the broad phase's units, rounded outwards to float.
+  void set_box(double x0, double y0, double x1, double y1, float box[4]) const;
+
   std::unique_ptr<BroadPhase> bp_;
   double reach_;
+  // Broad-phase units per metre: a power of two (exact in float and double) that makes the smallest disk at
+  // least kMinBroadPhaseRadius across in Box2D's units. Box2D pads every moving box by a fixed 0.1 unit
+  // (b2_aabbExtension), a length tuned for metre-sized bodies: around centimetre disks it would take in
+  // hundreds of neighbours as candidates and slow the force loops tenfold. 1 for disks of 0.1 m and more,
+  // so that the paper's scenes keep their candidates exactly. Candidates only: forces never see it.
+  double scale_ = 1.0;
+  std::vector<WallSegment> pending_segments_;  // until insert_particles knows the scale
   PairInit pair_init_;
   WallInit wall_init_;
   std::vector<std::int32_t> proxy_;        // proxy id per particle (-1: none)
