@@ -146,13 +146,14 @@ void ContactDetector::add_pair(std::uintptr_t a, std::uintptr_t b) {
   new_pairs_.push_back(p);
 }
 
-void ContactDetector::update(const ParticleState& state, double dt) {
-  state_ = &state;
-  moved_list_.clear();
+// kScaled: the broad phase's units are not metres (scale_ != 1); without, the loop multiplies by nothing.
+template <bool kScaled>
+void ContactDetector::move_proxies(const ParticleState& state, double dt) {
   const std::size_t n = state.size();
   // How far ahead Box2D stretches a moving proxy's fat box (it multiplies by b2_aabbMultiplier):
   // a few dozen steps of travel, so fast disks are re-inserted less often.
   const double lookahead = 8.0 * dt;
+  const double s = kScaled ? scale_ : 1.0;
   for (std::size_t i = 0; i < n; ++i) {
     if (!state.alive[i] || state.fixed[i]) continue;
     // Containment is tested in double against the float fat box (exactly representable in double), so
@@ -160,19 +161,25 @@ void ContactDetector::update(const ParticleState& state, double dt) {
     // (In broad-phase units: the scale is a power of two, so scaling is exact.)
     const b2AABB& fat = bp_->tree.GetFatAABB(proxy_[i]);
     const double r = state.radius[i] + reach_ + kSlack;
-    const double s = scale_;
-    if (fat.lowerBound.x <= (state.x[i] - r) * s && fat.lowerBound.y <= (state.y[i] - r) * s &&
-        (state.x[i] + r) * s <= fat.upperBound.x && (state.y[i] + r) * s <= fat.upperBound.y) {
+    const auto units = [s](double v) { return kScaled ? v * s : v; };
+    if (fat.lowerBound.x <= units(state.x[i] - r) && fat.lowerBound.y <= units(state.y[i] - r) &&
+        units(state.x[i] + r) <= fat.upperBound.x && units(state.y[i] + r) <= fat.upperBound.y) {
       continue;
     }
     float b[4];
     tight_box(state, i, b);
-    const b2Vec2 displacement(static_cast<float>(state.vx[i] * lookahead * s),
-                              static_cast<float>(state.vy[i] * lookahead * s));
+    const b2Vec2 displacement(static_cast<float>(units(state.vx[i] * lookahead)),
+                              static_cast<float>(units(state.vy[i] * lookahead)));
     bp_->tree.MoveProxy(proxy_[i], aabb(b), displacement);
     moved_[i] = 1;
     moved_list_.push_back(static_cast<std::int32_t>(i));
   }
+}
+
+void ContactDetector::update(const ParticleState& state, double dt) {
+  state_ = &state;
+  moved_list_.clear();
+  scale_ == 1.0 ? move_proxies<false>(state, dt) : move_proxies<true>(state, dt);
   if (moved_list_.empty()) {
     state_ = nullptr;
     return;

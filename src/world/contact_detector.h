@@ -85,6 +85,9 @@ class ContactDetector {
   void merge_changes();
   void tight_box(const ParticleState& s, std::size_t i, float box[4]) const;
   void add_swept_segments(const ParticleState& state, std::size_t i, double dt);
+  // update's first half: every mobile disk that left its fat box gets a new one (moved_list_).
+  template <bool kScaled>
+  void move_proxies(const ParticleState& state, double dt);
 
   // The box of [x0, x1] x [y0, y1] (m) in the broad phase's units, rounded outwards to float.
   void set_box(double x0, double y0, double x1, double y1, float box[4]) const;
