@@ -16,6 +16,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 # The fraction of the frames at which each demo shows its idea (default: the last frame).
@@ -28,7 +29,7 @@ MOMENT = {
     "dry_or_wet": 0.6,
     "hitting_a_wall": 0.6,
     "when_it_goes_wrong": 1.0,
-    "segregation": 1.0,
+    "segregation": 0.3,   # the front close-up loses the layer once grains are thrown ahead of it
 }
 
 
@@ -45,13 +46,15 @@ def main():
         if "lesson" not in json.load(open(scene)) or (args.only and name not in args.only):
             continue
         run = os.path.join(scratch, name)
+        start = time.time()
         status = subprocess.call([args.exe, scene, "-q", "-o", run, "--cache", os.path.join(scratch, ".cache")])
+        wall = time.time() - start
         frames = sorted(glob.glob(os.path.join(run, "frames", "*.png")))
         if not frames:
             sys.exit(f"{name}: no frames (exit {status})")
         pick = frames[min(len(frames) - 1, int(MOMENT.get(name, 1.0) * (len(frames) - 1)))]
         shutil.copyfile(pick, os.path.join(out_images, name + ".png"))
-        print(f"{name}: exit {status}, {os.path.basename(pick)} of {len(frames)} -> docs/images/demos/{name}.png")
+        print(f"{name}: exit {status} in {wall:.1f} s wall (frames on, prerequisites included), {os.path.basename(pick)} of {len(frames)} -> docs/images/demos/{name}.png")
     shutil.rmtree(scratch)
 
 

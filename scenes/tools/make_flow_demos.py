@@ -143,10 +143,11 @@ dump("segregation", {
               "particle_wall": {"kn": 9e6, "ks": 3e6, "mu": 0.5, "restitution": 0.05}},
   "time": {"dt": 0.00025, "end": 12.0, "output_interval": 0.05},
   "domain": {"min": [-5, -5], "max": [L + 20, 40]},
-  # Small disks light blue, large ones orange (the paper's classes would draw both alike), seen in a close-up of
-  # the front half of the layer.
-  "output": {"frames": {"fps": 15, "width": 854, "height": 480, "view": "front", "front_width": 40.0, "rotation": -ANGLE,
-                        "radius_classes": [0.2, 0.25]}},
+  # Small disks light blue, large ones orange (the paper's classes would draw both alike), in a fixed window over
+  # the first 60 m of the chute: the layer crosses it in the first half of the run (a front close-up follows the
+  # grains thrown ahead and loses the layer).
+  "output": {"frames": {"fps": 15, "width": 1280, "height": 360, "view": "window", "rotation": -ANGLE,
+                        "window": {"min": [0.0, -1.0], "max": [60.0, 16.0]}, "radius_classes": [0.2, 0.25]}},
   "lesson": {
     "page": "docs/demos/segregation.md",
     "question": "In a flow of large and small grains, where do the large ones go?",
