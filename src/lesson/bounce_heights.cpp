@@ -4,18 +4,12 @@
 
 #include "common/format.h"
 #include "model/contact_law.h"
+#include "lesson/lesson_geometry.h"
 #include "scene/scene_error.h"
 
 namespace debrisbox {
 
 namespace {
-
-const Wall* find_wall(const Scene& scene, const std::string& name) {
-  for (const Wall& w : scene.walls) {
-    if (w.name == name) return &w;
-  }
-  return nullptr;
-}
 
 // The restitution of a disk of material row `disk` against the bed: its pair's, else the default class's.
 double bed_restitution(const Scene& scene, MaterialRow disk, MaterialRow bed) {

@@ -5,18 +5,12 @@
 #include <string>
 #include <vector>
 
+#include "lesson/lesson_geometry.h"
 #include "scene/scene_error.h"
 
 namespace debrisbox {
 
 namespace {
-
-const Wall* find_wall(const Scene& scene, const std::string& name) {
-  for (const Wall& w : scene.walls) {
-    if (w.name == name) return &w;
-  }
-  return nullptr;
-}
 
 class DischargeRate : public LessonMeasure {
  public:
@@ -41,18 +35,7 @@ class DischargeRate : public LessonMeasure {
     // The fill's height: the mean over bins of 2 d of the highest disk top in each.
     const double width = silo_max_ - silo_min_;
     const int bins = d_ > 0.0 ? std::max(1, static_cast<int>(width / (2.0 * d_))) : 1;
-    std::vector<double> top(bins, -1.0);
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      if (!s.alive[i] || s.fixed[i] || s.y[i] < y_out_) continue;
-      const int b = std::clamp(static_cast<int>((s.x[i] - silo_min_) / width * bins), 0, bins - 1);
-      top[b] = std::max(top[b], s.y[i] + s.radius[i] - y_out_);
-    }
-    double sum = 0.0;
-    int k = 0;
-    for (double t : top) {
-      if (t > 0.0) sum += t, ++k;
-    }
-    fill_height_ = k ? sum / k : 0.0;
+    fill_height_ = mean_top(column_tops(s, silo_min_, width / bins, bins, y_out_));
     rho_b_ = fill_height_ > 0.0 ? m0_ / (width * fill_height_) : 0.0;
   }
 

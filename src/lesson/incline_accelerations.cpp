@@ -4,18 +4,12 @@
 
 #include "common/format.h"
 #include "common/line_fit.h"
+#include "lesson/lesson_geometry.h"
 #include "scene/scene_error.h"
 
 namespace debrisbox {
 
 namespace {
-
-const Wall* find_wall(const Scene& scene, const std::string& name) {
-  for (const Wall& w : scene.walls) {
-    if (w.name == name) return &w;
-  }
-  return nullptr;
-}
 
 // The law between a disk of material row `disk` and the bed: its pair's, else the default wall class.
 const InteractionClass& bed_law(const Scene& scene, MaterialRow disk, MaterialRow bed) {

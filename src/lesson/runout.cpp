@@ -4,6 +4,8 @@
 #include <cmath>
 #include <utility>
 
+#include "lesson/lesson_geometry.h"
+
 namespace debrisbox {
 
 namespace {
@@ -26,18 +28,7 @@ class Runout : public LessonMeasure {
     // about a grain; its single highest grain would overstate a short column's height).
     const ParticleState& s = sim.state();
     const int bins = std::max(1, static_cast<int>(std::ceil(l0_ / (2.0 * gap_))));
-    std::vector<double> top(bins, -1.0);
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      if (!s.alive[i] || s.fixed[i]) continue;
-      const int b = std::clamp(static_cast<int>((s.x[i] - back_) / (2.0 * gap_)), 0, bins - 1);
-      top[b] = std::max(top[b], s.y[i] + s.radius[i] - floor_);
-    }
-    double sum = 0.0;
-    int n = 0;
-    for (double t : top) {
-      if (t > 0.0) sum += t, ++n;
-    }
-    h0_ = n ? sum / n : 0.0;
+    h0_ = mean_top(column_tops(s, back_, 2.0 * gap_, bins, floor_));
     t0_ = sim.time();
   }
 

@@ -4,18 +4,12 @@
 #include <cmath>
 #include <limits>
 
+#include "lesson/lesson_geometry.h"
 #include "scene/scene_error.h"
 
 namespace debrisbox {
 
 namespace {
-
-const Wall* find_wall(const Scene& scene, const std::string& name) {
-  for (const Wall& w : scene.walls) {
-    if (w.name == name) return &w;
-  }
-  return nullptr;
-}
 
 class SizeSegregation : public LessonMeasure {
  public:

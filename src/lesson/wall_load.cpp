@@ -3,17 +3,17 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lesson/lesson_geometry.h"
 #include "scene/scene_error.h"
 
 namespace debrisbox {
 
 namespace {
 
-std::ptrdiff_t find_wall(const Scene& scene, const std::string& name) {
-  for (std::size_t w = 0; w < scene.walls.size(); ++w) {
-    if (scene.walls[w].name == name) return static_cast<std::ptrdiff_t>(w);
-  }
-  return -1;
+// The index of the wall named `name` in /geometry/walls, -1 when there is none.
+std::ptrdiff_t wall_index(const Scene& scene, const std::string& name) {
+  const Wall* w = find_wall(scene, name);
+  return w ? w - scene.walls.data() : -1;
 }
 
 class WallLoad : public LessonMeasure {
@@ -114,7 +114,7 @@ class WallLoad : public LessonMeasure {
 void check_wall_load(const Scene& scene, JsonReader p) {
   p.expect_object({"wall"}, "an object {\"wall\": the name of a wall that records forces}");
   const JsonReader wall = p.child("wall");
-  const std::ptrdiff_t w = find_wall(scene, p.string("wall", true));
+  const std::ptrdiff_t w = wall_index(scene, p.string("wall", true));
   if (w < 0) wall.fail("the name of a wall of /geometry/walls");
   if (!scene.walls[static_cast<std::size_t>(w)].record_forces) {
     wall.fail("a wall with \"record_forces\": true", "a wall that does not record its forces");
@@ -124,7 +124,7 @@ void check_wall_load(const Scene& scene, JsonReader p) {
 
 std::unique_ptr<LessonMeasure> make_wall_load(const LessonContext& c) {
   return std::make_unique<WallLoad>(
-      c, static_cast<std::size_t>(find_wall(c.scene, c.scene.lesson->parameters["wall"].get<std::string>())));
+      c, static_cast<std::size_t>(wall_index(c.scene, c.scene.lesson->parameters["wall"].get<std::string>())));
 }
 
 }  // namespace debrisbox
