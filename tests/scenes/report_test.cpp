@@ -10,7 +10,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <set>
 #include <string>
 #include <vector>
@@ -55,12 +54,20 @@ std::size_t distinct_colours(const ScratchDir& dir, const fs::path& png, std::si
   return colours.size();
 }
 
-// The src of every `element` in the DOM.
+// The src of every `element` in the DOM. (A plain scan: GCC 12's <regex> trips -Wmaybe-uninitialized in the
+// sanitizer build.)
 std::vector<std::string> sources(const std::string& dom, const std::string& element) {
   std::vector<std::string> out;
-  const std::regex tag("<" + element + "\\b[^>]*\\bsrc=\"([^\"]*)\"");
-  for (auto it = std::sregex_iterator(dom.begin(), dom.end(), tag); it != std::sregex_iterator(); ++it) {
-    out.push_back((*it)[1]);
+  const std::string open = "<" + element;
+  for (std::size_t at = dom.find(open); at != std::string::npos; at = dom.find(open, at + 1)) {
+    const std::size_t after = at + open.size();
+    if (after >= dom.size() || !(dom[after] == ' ' || dom[after] == '>' || dom[after] == '/')) continue;
+    const std::size_t end = dom.find('>', after);
+    const std::size_t src = dom.find(" src=\"", after);
+    if (src == std::string::npos || src > end) continue;
+    const std::size_t first = src + 6, last = dom.find('"', first);
+    if (last == std::string::npos) break;
+    out.push_back(dom.substr(first, last - first));
   }
   return out;
 }
