@@ -356,6 +356,12 @@ void Simulation::pair_forces() {
   book(ledger_, lost, drag_power_);
 }
 
+void Simulation::clear_segment_loads() {
+  std::fill(seg_fx_.begin(), seg_fx_.end(), 0.0);
+  std::fill(seg_fy_.begin(), seg_fy_.end(), 0.0);
+  std::fill(seg_moment_.begin(), seg_moment_.end(), 0.0);
+}
+
 template <bool kWater, bool kRecord, bool kRolling, bool kPairs>
 void Simulation::wall_forces() {
   const double dt = terms_.dt;
@@ -364,11 +370,7 @@ void Simulation::wall_forces() {
   const ContactLaw& class_law = terms_.particle_wall.law;  // every contact's, in a scene without pairs
   [[maybe_unused]] const InteractionLaw* laws = terms_.materials.particle_wall.data();
   [[maybe_unused]] const std::size_t rows = terms_.materials.rows;
-  if constexpr (kRecord) {
-    std::fill(seg_fx_.begin(), seg_fx_.end(), 0.0);
-    std::fill(seg_fy_.begin(), seg_fy_.end(), 0.0);
-    std::fill(seg_moment_.begin(), seg_moment_.end(), 0.0);
-  }
+  if constexpr (kRecord) clear_segment_loads();
   Dissipation lost = dissipation_for(class_law, dt, ledger_, drag_power_);
   WallSlot* const end = detector_.wall_pairs().data() + detector_.wall_pairs().size();
   for (WallSlot* slot = detector_.wall_pairs().data(); slot != end; ++slot) {

@@ -113,6 +113,7 @@ class Simulation {
   void pair_forces();
   template <bool kWater, bool kRecord, bool kRolling, bool kPairs>
   void wall_forces();
+  void clear_segment_loads();  // the recording walls' forces and moments, before a step books them
   template <bool kDamping>
   void integrate();
   template <bool kPairs>
