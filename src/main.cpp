@@ -8,6 +8,7 @@
 #include "app/chain_overrides.h"
 #include "app/check_scene.h"
 #include "app/compare_runs.h"
+#include "app/export_command.h"
 #include "app/render_run.h"
 #include "app/run_report.h"
 #include "app/run_scene.h"
@@ -41,6 +42,8 @@ struct Commands {
   double compare_every = 2.0;
   CLI::App* report = nullptr;
   std::string report_dir;
+  CLI::App* export_state = nullptr;
+  ExportOptions export_options;
   CLI::App* render = nullptr;
   RenderOptions render_options;
   CLI::App* sweep = nullptr;
@@ -102,6 +105,17 @@ void add_report_command(CLI::App& app, Commands& c) {
   c.report->add_option("run", c.report_dir, "output folder of a finished run")->required()->check(CLI::ExistingDirectory);
 }
 
+void add_export_command(CLI::App& app, Commands& c) {
+  c.export_state = app.add_subcommand("export", "write a run's state as a file another scene reads (particles.from_file)");
+  ExportOptions& o = c.export_options;
+  c.export_state->add_option("format", o.format, "csv (the one format so far)")->required()->check(CLI::IsMember({"csv"}));
+  c.export_state->add_option("source", o.source, "a run folder (its checkpoints/final.ckpt) or a checkpoint file")
+      ->required()
+      ->check(CLI::ExistingPath);
+  c.export_state->add_option("-o,--output", o.output,
+                             "file to write (default RUN/state.csv, or the checkpoint's path with .csv)");
+}
+
 void add_render_command(CLI::App& app, Commands& c) {
   c.render = app.add_subcommand("render", "draw a finished run's frames again, without simulating");
   RenderOptions& o = c.render_options;
@@ -155,6 +169,7 @@ int dispatch(const CLI::App& app, Commands& c) {
   if (*c.bench) return bench_command(c.bench_options);
   if (*c.compare) return compare_command(c.run_a, c.run_b, c.compare_every);
   if (*c.report) return report_command(c.report_dir);
+  if (*c.export_state) return export_command(c.export_options);
   if (*c.render) return render_command(c.render_options);
   if (*c.sweep) {
     if (c.sweep_jobs->count() > 0) c.sweep_options.jobs = c.jobs;
@@ -180,6 +195,7 @@ int main(int argc, char** argv) {
   add_bench_command(app, commands);
   add_compare_command(app, commands);
   add_report_command(app, commands);
+  add_export_command(app, commands);
   add_render_command(app, commands);
   add_sweep_command(app, commands);
   add_verify_command(app, commands);

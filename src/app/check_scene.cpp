@@ -288,8 +288,9 @@ double initial_elastic_energy(const ScenePlan& plan, const ListOverlaps& o) {
   return 0.5 * plan.chain.front().particle_particle.kn * o.overlap_squared_sum;
 }
 
-std::string overlap_pair(const ListOverlaps& o) {
-  return "/particles/list/" + std::to_string(o.largest->k) + " and /particles/list/" + std::to_string(o.largest->j);
+std::string overlap_pair(const ScenePlan& plan, const ListOverlaps& o) {
+  const ParticleSource& p = plan.chain.front().particles;
+  return p.listed_disk(o.largest->k) + " and " + p.listed_disk(o.largest->j);
 }
 
 void print_overlaps(const ScenePlan& plan, const std::optional<ListOverlaps>& o) {
@@ -297,7 +298,7 @@ void print_overlaps(const ScenePlan& plan, const std::optional<ListOverlaps>& o)
   std::printf("initial overlaps (particles.overlaps \"accept\"%s): %zu pairs", plan.chain.size() > 1 ? ", root scene" : "",
               o->pairs);
   if (o->largest) {
-    std::printf(", largest %.4g of the smaller radius (%s, %.4g m)", o->largest_ratio, overlap_pair(*o).c_str(),
+    std::printf(", largest %.4g of the smaller radius (%s, %.4g m)", o->largest_ratio, overlap_pair(plan, *o).c_str(),
                 o->largest->overlap);
   }
   std::printf(", initial elastic energy sum Kn delta^2/2 = %.4g J/m\n", initial_elastic_energy(plan, *o));
@@ -339,7 +340,7 @@ std::optional<std::string> size_warning(const ParticleRanges& r) {
 std::optional<std::string> overlap_warning(const ScenePlan& plan, const std::optional<ListOverlaps>& o) {
   if (!o || o->pairs == 0) return std::nullopt;
   return "initial overlaps: " + std::to_string(o->pairs) + " pairs of listed disks overlap, up to " +
-         format_double(o->largest_ratio, "%.3g") + " of the smaller radius (" + overlap_pair(*o) + "); their springs " +
+         format_double(o->largest_ratio, "%.3g") + " of the smaller radius (" + overlap_pair(plan, *o) + "); their springs " +
          "hold " + format_double(initial_elastic_energy(plan, *o), "%.4g") + " J/m, which the first steps release " +
          "as motion (the watchdog counts it in its total): settle the heap under this scene's contact law first, or " +
          "lower the overlaps, if the start must be at rest";

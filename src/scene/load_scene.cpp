@@ -15,10 +15,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "scene/input_limits.h"
 #include "scene/json_reader.h"
 #include "scene/list_overlap.h"
 #include "scene/read_contact.h"
 #include "scene/read_lesson.h"
+#include "scene/read_particle_file.h"
 #include "scene/scene_json.h"
 #include "scene/scene_error.h"
 
@@ -37,21 +39,6 @@ constexpr double kDefaultOutputInterval = 0.05;  // s
 // what follows it would not be a result but minutes of work and gigabytes (a wall split into 10^8 elements, a
 // generator asked for 2^31 disks) or an overflow.
 
-// m: every point of a scene (listed disk centres, wall points, the generator region, the domain, the frame
-// window) lies within this distance of the origin. 10^4 km is more than the Earth's radius and a thousand times
-// the longest run-out of any debris flow or rock avalanche; it keeps coordinates, their differences and the
-// lengths built from them (wall edges, domain sides) far from overflow. The broad phase stays correct that far
-// out (its boxes are rounded outwards to float, where the float spacing is 1 m), only coarser.
-constexpr double kMaxCoordinate = 1e7;
-// m/s: every initial speed (listed disks, the generator's velocity). 10 km/s is about the Earth's escape
-// velocity and a hundred times the fastest rock avalanche; more is a unit mistake (mm/s for m/s).
-constexpr double kMaxSpeed = 1e4;
-// m: every radius (listed disks, the generator's clip range and median, boulders). 1 micrometre is clay, the
-// finest solid of a debris flow; 1 km is a hundred times the largest boulders. Outside [1e-6, 1e3] m a radius
-// is in the wrong unit (1000 for a millimetre-sized grain written in mm, 1e-9 for a grain in km); the range
-// also bounds the size ratio of any two disks by 10^9, which the overlap check's grid levels rely on.
-constexpr double kMinRadius = 1e-6;
-constexpr double kMaxRadius = 1e3;
 // Wall elements in the whole scene, counted in double from the points before any wall is split. The paper's
 // scenes have at most 1618; a million elements (56 bytes each, plus a broad-phase proxy, plus a force record
 // per step on a probe) is a 1000 km bed at the default 1 m, or a 10 km one at 1 cm. More is a point typed wrong
@@ -313,18 +300,22 @@ OverlapPolicy read_overlap_policy(const JsonReader& p) {
 // the total over the limit.
 void check_particle_count(const JsonReader& p, const ParticleSource& ps) {
   const LogNormalGenerator* gen = ps.generator ? &*ps.generator : nullptr;
-  const auto listed = static_cast<std::int64_t>(ps.list.size());
+  const auto in_file = static_cast<std::int64_t>(ps.file ? ps.file->lines.size() : 0);
+  const auto listed = static_cast<std::int64_t>(ps.list.size()) - in_file;
   const std::int64_t count = gen ? gen->count : 0, boulders = gen ? gen->boulder_count : 0;
-  const std::int64_t total = listed + count + boulders;
+  const std::int64_t total = listed + in_file + count + boulders;
   if (total < 1) p.fail("at least 1 particle in total (list entries + generator count + boulder count)", "0 particles");
   if (total <= kMaxParticles) return;
   const std::string expected = "at most " + std::to_string(kMaxParticles) +
                                " particles in the scene (list entries + generator count + boulder count; the paper's "
                                "scenes have about 1000)";
-  const std::string sum = std::to_string(total) + " particles in total: " + std::to_string(listed) + " listed + " +
-                          std::to_string(count) + " generated + " + std::to_string(boulders) + " boulders";
+  const std::string from_file = ps.file ? " + " + std::to_string(in_file) + " from " + ps.file->from : std::string();
+  const std::string sum = std::to_string(total) + " particles in total: " + std::to_string(listed) + " listed" +
+                          from_file + " + " + std::to_string(count) + " generated + " + std::to_string(boulders) +
+                          " boulders";
+  if (!gen && ps.file && in_file > 0) p.child("from_file").fail(expected, std::to_string(in_file) + " disks (" + sum + ")");
   if (!gen) p.child("list").fail(expected, std::to_string(listed) + " entries (" + sum + ")");
-  const bool in_count = listed + count > kMaxParticles;
+  const bool in_count = listed + in_file + count > kMaxParticles;
   throw SceneError(p.file(), p.key_path("generator") + (in_count ? "/count" : "/boulders/count"), expected,
                    std::to_string(in_count ? count : boulders) + " (" + sum + ")");
 }
@@ -344,11 +335,11 @@ std::optional<Perturbation> read_perturbation(const JsonReader& p) {
 // A scene that continues another one (`start`) takes its disks from that scene's state: its particles block
 // may only perturb them; disks of its own would be ignored, so they are refused (at /particles, naming the key).
 void read_continued_particles(const JsonReader& r, Scene& s) {
-  const JsonReader p = r.object("particles", {"list", "generator", "overlaps", "perturbation"},
+  const JsonReader p = r.object("particles", {"list", "generator", "from_file", "overlaps", "perturbation"},
                                 "an object {\"perturbation\": {...}} (in a scene with /start)");
   const std::string expected = "a particles block holding only \"perturbation\" in a scene with /start (its disks "
                                "come from the scene it starts from), or none";
-  for (const char* key : {"list", "generator", "overlaps"}) {
+  for (const char* key : {"list", "generator", "from_file", "overlaps"}) {
     if (p.has(key)) p.fail(expected, std::string("a particles block with \"") + key + "\"");
   }
   if (!p.has("perturbation")) p.fail(expected);
@@ -361,12 +352,18 @@ void read_particles(const JsonReader& r, Scene& s) {
     if (r.has("particles")) read_continued_particles(r, s);
     return;
   }
-  const JsonReader p = r.object("particles", {"list", "generator", "overlaps", "perturbation"},
-                                "an object with \"list\" and/or \"generator\"");
-  if (!p.has("list") && !p.has("generator")) {
-    p.fail("at least one of \"list\" (explicit disks) or \"generator\" (log-normal radii)");
+  const JsonReader p = r.object("particles", {"list", "generator", "from_file", "overlaps", "perturbation"},
+                                "an object with \"list\", \"from_file\" and/or \"generator\"");
+  if (!p.has("list") && !p.has("generator") && !p.has("from_file")) {
+    p.fail("at least one of \"list\" (explicit disks), \"from_file\" (a state file) or \"generator\" (log-normal "
+           "radii)");
   }
   for (JsonReader& e : p.array_or_empty("list")) s.particles.list.push_back(read_particle(e, s.materials));
+  if (p.has("from_file")) {
+    const JsonReader f = p.object("from_file", kParticleFileKeys,
+                                  "a state file {\"file\": \"heap.csv\", \"format\": \"csv\" or \"lammps_dump\", ...}");
+    s.particles.file = read_particle_file(f, s.particles.list);
+  }
   if (p.has("generator")) {
     const JsonReader g = p.object("generator",
                                   {"region", "count", "median_radius", "sigma", "min_radius", "max_radius", "seed",
@@ -588,13 +585,31 @@ void check_times(const json& root, const std::string& file, const Scene& s,
   }
 }
 
-// "overlap with /particles/list/J by D m (centre distance C m, radii A + B m)", with `ratio` after D when given.
+// "overlap with /particles/list/J by D m (centre distance C m, radii A + B m)", with `ratio` after D when given
+// (a disk of particles.from_file is named "heap.csv line N" instead).
 std::string show_overlap(const Scene& s, const ListOverlap& hit, std::optional<double> ratio = std::nullopt) {
   const ParticleSpec& a = s.particles.list[hit.k];
   const ParticleSpec& b = s.particles.list[hit.j];
-  return "overlap with /particles/list/" + std::to_string(hit.j) + " by " + format_number(hit.overlap) + " m" +
+  return "overlap with " + s.particles.listed_disk(hit.j) + " by " + format_number(hit.overlap) + " m" +
          (ratio ? " = " + format_number(*ratio) + " of the smaller radius" : std::string()) + " (centre distance " +
          format_number(hit.distance) + " m, radii " + format_number(a.radius) + " + " + format_number(b.radius) + " m)";
+}
+
+// The JSON path an overlap of list entry `k` is reported at: its own, or /particles/from_file for a file's disk.
+std::string overlap_path(const Scene& s, std::size_t k) {
+  const bool in_file = s.particles.file && k >= s.particles.file->first;
+  return in_file ? "/particles/from_file" : "/particles/list/" + std::to_string(k);
+}
+
+// "refuse" with a disk of particles.from_file among the overlaps: a heap settled by another code overlaps a
+// little everywhere, so the error counts the overlapping pairs and points to "accept".
+[[noreturn]] void refuse_file_overlaps(const std::string& file, const Scene& s, const ListOverlap& hit) {
+  const ListOverlaps all = list_overlaps(s.particles.list, kMaxAcceptedOverlapRatio);
+  const std::string pairs = (all.beyond_limit ? "at least " : "") + std::to_string(std::max<std::size_t>(all.pairs, 1));
+  throw SceneError(file, overlap_path(s, hit.k),
+                   "disks that do not overlap (particles.overlaps \"refuse\", the default); a heap settled by another "
+                   "code overlaps a little everywhere: set \"particles.overlaps\": \"accept\" to load its overlaps",
+                   pairs + " overlapping pairs, the first " + s.particles.listed_disk(hit.k) + ": " + show_overlap(s, hit));
 }
 
 // particles.overlaps "refuse": no overlap at all; "accept": none beyond the watchdog's limit, which would stop
@@ -603,8 +618,8 @@ void check_list_overlaps(const std::string& file, const Scene& s) {
   if (s.particles.overlaps == OverlapPolicy::refuse) {
     const auto hit = first_overlap(s.particles.list);
     if (!hit) return;
-    throw SceneError(file, "/particles/list/" + std::to_string(hit->k),
-                     "a disk that does not overlap any other listed disk",
+    if (s.particles.file && hit->k >= s.particles.file->first) refuse_file_overlaps(file, s, *hit);
+    throw SceneError(file, overlap_path(s, hit->k), "a disk that does not overlap any other listed disk",
                      show_overlap(s, *hit));
   }
   const double limit = std::min(s.watchdog.max_overlap_ratio, kMaxAcceptedOverlapRatio);
@@ -613,8 +628,10 @@ void check_list_overlaps(const std::string& file, const Scene& s) {
   const std::string why = s.watchdog.max_overlap_ratio <= kMaxAcceptedOverlapRatio
                               ? " (/watchdog/max_overlap_ratio: the watchdog would stop the run at its first check)"
                               : " (closer centres leave the contact normal undefined)";
-  throw SceneError(file, "/particles/list/" + std::to_string(o.largest->k),
-                   "an overlap with any other listed disk of at most " + format_number(limit) +
+  const bool in_file = s.particles.file && o.largest->k >= s.particles.file->first;
+  throw SceneError(file, overlap_path(s, o.largest->k),
+                   (in_file ? "for " + s.particles.listed_disk(o.largest->k) + ", " : std::string()) +
+                       "an overlap with any other listed disk of at most " + format_number(limit) +
                        " of the smaller radius" + why,
                    show_overlap(s, *o.largest, o.largest_ratio));
 }
@@ -627,6 +644,8 @@ void record_effective_json(json effective, Scene& s) {
   if (particles != effective.end() && particles->is_object() && particles->value("overlaps", "") == "refuse") {
     particles->erase("overlaps");
   }
+  // The file's content, so that a changed file makes another scene (another hash, another cache key).
+  if (s.particles.file) effective["particles"]["from_file"]["content_fnv1a64"] = s.particles.file->content_hash;
   s.canonical_json = effective.dump(-1, ' ', false, json::error_handler_t::replace);
   json identity = effective;
   if (identity.contains("output") && identity["output"].is_object()) identity["output"].erase("checkpoint_every");

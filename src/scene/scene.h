@@ -59,12 +59,30 @@ struct Perturbation {
   std::uint64_t seed = 1;
 };
 
+// The disks read from a state file (scene `particles.from_file`, scene/read_particle_file.h): entries
+// first .. first + lines.size() - 1 of ParticleSource::list, in the order of the file's ids.
+struct ParticleFile {
+  std::string from;          // path as written in the scene
+  std::string path;          // resolved against the directory of the scene file
+  std::string format;        // "csv" or "lammps_dump"
+  std::size_t first = 0;     // index in ParticleSource::list of its first disk
+  std::vector<std::size_t> lines;  // the line of the file each of its disks was read from
+  std::string content_hash;  // hex16 of fnv1a64 of the file's bytes: part of the scene's identity
+};
+
 struct ParticleSource {
-  std::vector<ParticleSpec> list;             // ids 0 .. list.size()-1, in file order
+  std::vector<ParticleSpec> list;             // ids 0 .. list.size()-1: particles.list, then the file's disks
+  std::optional<ParticleFile> file;           // particles.from_file
   std::optional<LogNormalGenerator> generator;  // ids after the list
   OverlapPolicy overlaps = OverlapPolicy::refuse;
   // Applied to the listed and generated disks, or (in a scene with `start`) to the state taken over.
   std::optional<Perturbation> perturbation;
+
+  // How messages name list entry `k`: "/particles/list/K", or for a disk of the file "heap.csv line N".
+  std::string listed_disk(std::size_t k) const {
+    if (file && k >= file->first) return file->from + " line " + std::to_string(file->lines.at(k - file->first));
+    return "/particles/list/" + std::to_string(k);
+  }
 };
 
 // A named polyline of wall elements. Each polyline edge is split into equal elements no longer
