@@ -92,7 +92,9 @@ std::vector<StateDisk> parse_state_csv(const std::string& text, const std::strin
 }
 
 std::string format_state_csv(const Checkpoint& c, const std::string& provenance) {
-  std::string out = "# " + provenance + "\nid,x,y,r,vx,vy,omega,fixed\n";
+  std::string line = provenance;
+  for (char& ch : line) ch = ch == '\n' || ch == '\r' ? ' ' : ch;  // one '#' line, whatever a scene name holds
+  std::string out = "# " + line + "\nid,x,y,r,vx,vy,omega,fixed\n";
   char row[512];
   for (std::size_t i = 0; i < c.x.size(); ++i) {
     if (!c.alive[i]) continue;

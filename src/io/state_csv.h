@@ -28,7 +28,7 @@ inline constexpr const char* kStateCsvColumns[] = {"id", "x", "y", "r", "vx", "v
 std::vector<StateDisk> parse_state_csv(const std::string& text, const std::string& file);
 
 // The disks of `c` still in the domain (removed ones left out), ids their index in the checkpoint, after one
-// '#' line holding `provenance` (without its "# ").
+// '#' line holding `provenance` (without its "# "; a line break in it becomes a blank).
 std::string format_state_csv(const Checkpoint& c, const std::string& provenance);
 
 }  // namespace debrisbox
