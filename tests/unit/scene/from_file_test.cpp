@@ -9,7 +9,7 @@
 
 #include "scene/load_scene.h"
 #include "scene/scene_error.h"
-#include "support/temp_dir.h"
+#include "../support/temp_dir.h"
 
 namespace debrisbox {
 namespace {
