@@ -1,0 +1,28 @@
+// `debrisbox export lammps SCENE -o DIR`: a scene as a LAMMPS (29 Sep 2021, Debian's `lammps`) data file and
+// input deck that run the same model with `pair granular`, so that a scene too big for one machine runs under
+// MPI, and so that an independent code checks debrisbox (tests/lammps). What LAMMPS cannot express is refused
+// (SceneError naming the JSON path and the setting); what it can only approximate (a wall polyline as a row of
+// fixed disks) is done only when stated, in the deck's comments and in `approximations`.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "model/particle_state.h"
+#include "scene/scene.h"
+
+namespace debrisbox {
+
+struct LammpsDeck {
+  std::filesystem::path input;              // DIR/in.debrisbox: run with `lmp -in in.debrisbox` from DIR
+  std::filesystem::path data;               // DIR/data.debrisbox: the disks (read_data)
+  std::vector<std::string> approximations;  // one sentence each; empty when the deck is the scene exactly
+  double steps = 0;                         // time steps the deck runs (time.end / time.dt)
+};
+
+// Writes the deck for `scene` started from `start` (initial_state(scene), or a settled state) into `dir`
+// (created if absent; each file written atomically). Throws SceneError for a setting LAMMPS cannot express.
+LammpsDeck export_lammps(const Scene& scene, const ParticleState& start, const std::filesystem::path& dir);
+
+}  // namespace debrisbox
