@@ -1,5 +1,5 @@
-# libFuzzer harnesses for the three readers of untrusted input, tests/fuzz/*.cpp: the scene loader with --set
-# overrides, the checkpoint decoder and the snapshots.bin reader. Seeds: tests/fuzz/make_corpus.sh; runs, limits
+# libFuzzer harnesses for the four readers of untrusted input, tests/fuzz/*.cpp: the scene loader with --set
+# overrides, the checkpoint decoder, the snapshots.bin reader and the state files of particles.from_file. Seeds: tests/fuzz/make_corpus.sh; runs, limits
 # and regression inputs: tests/fuzz/run.sh.
 #
 #   cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDEBRISBOX_FUZZ=ON
@@ -55,7 +55,7 @@ target_link_libraries(debrisbox_fuzz_readers PUBLIC debrisbox_files box2d::box2d
 target_link_libraries(debrisbox_fuzz_readers PRIVATE Eigen3::Eigen)
 
 add_custom_target(fuzz)
-foreach(harness fuzz_scene_loader fuzz_checkpoint fuzz_snapshots)
+foreach(harness fuzz_scene_loader fuzz_checkpoint fuzz_snapshots fuzz_state_files)
   add_executable(${harness} ${CMAKE_SOURCE_DIR}/tests/fuzz/${harness}.cpp)
   target_compile_options(${harness} PRIVATE ${DEBRISBOX_WARNINGS} -fsanitize=fuzzer)
   target_link_options(${harness} PRIVATE -fsanitize=fuzzer)

@@ -4,9 +4,10 @@
 #                      (scene text, then a NUL byte and `--set` override lines);
 #   fuzz_checkpoint    real checkpoints written by the program on two tiny scenes (20 and 3 disks, a few
 #                      hundred steps), and truncated or altered copies;
-#   fuzz_snapshots     the snapshots.bin of the first tiny run, and truncated or altered copies.
+#   fuzz_snapshots     the snapshots.bin of the first tiny run, and truncated or altered copies;
+#   fuzz_state_files   the second tiny run's state exported as CSV, and hand-made CSVs and LAMMPS dumps.
 # Run it again whenever the checkpoint or snapshots format changes (the program must be a build of the
-# current tree). It writes nothing but those three folders (the runs go to a temporary folder).
+# current tree). It writes nothing but those four folders (the runs go to a temporary folder).
 #
 # Usage: tests/fuzz/make_corpus.sh [PROGRAM]    PROGRAM: a normal build of this tree (default build/debrisbox)
 set -euo pipefail
@@ -187,6 +188,45 @@ cp "$src" "$d/older_format.bin" && poke "$d/older_format.bin" $((magic_end - 1))
 cp "$src" "$d/bad_record_tag.bin" && poke "$d/bad_record_tag.bin" "$header_end" '\002'
 cp "$src" "$d/wall_count_huge.bin" && poke "$d/wall_count_huge.bin" $((prov_end + 7)) '\001'
 
-for h in fuzz_scene_loader fuzz_checkpoint fuzz_snapshots; do
+# ---- fuzz_state_files -------------------------------------------------------------------------------
+# The first byte chooses the reader: '0' (even) the state CSV, '1' (odd) the LAMMPS dump.
+d=$corpus/fuzz_state_files
+rm -rf "$d" && mkdir -p "$d"
+"$program" export csv "$work/stack" -o "$work/stack.csv" > /dev/null
+{ printf '0'; cat "$work/stack.csv"; } > "$d/csv_exported"
+state() { { printf '%s' "$1"; printf '%s\n' "$3"; } > "$d/$2"; }
+state 0 csv_reordered '# the columns in another order, and one more
+fixed,omega,vy,vx,r,y,x,id,colour
+0,0,0,0,0.5,1,0,3,red
+1,0,0,0,0.5,0,0,1,blue'
+state 0 csv_errors 'id,x,y,r,vx,vy,omega,fixed
+0,1e400,0,0.5,0,0,0,0
+0,0,0,-1,0,0,0,2'
+dump='ITEM: TIMESTEP
+12000
+ITEM: NUMBER OF ATOMS
+3
+ITEM: BOX BOUNDS pp ff pp
+0 10
+0 5
+-0.5 0.5
+ITEM: ATOMS id type x y z radius vx vy vz omegax omegay omegaz
+1 1 0.5 0.5 0 0.5 0 0 0 0 0 0
+3 2 1.5 0.5 0 0.5 0.1 -0.2 0 0 0 0.3
+2 3 2.5 0.5 0 0.5 0 0 0 0 0 0'
+state 1 dump_three "$dump"
+state 1 dump_two_snapshots "$dump
+$dump"
+state 1 dump_minimal_columns 'ITEM: NUMBER OF ATOMS
+1
+ITEM: ATOMS id type x y radius
+7 1 0 0 0.01'
+state 1 dump_triclinic_short 'ITEM: BOX BOUNDS xy xz yz pp pp pp
+0 1 0
+ITEM: NUMBER OF ATOMS
+2
+ITEM: ATOMS id x y radius'
+
+for h in fuzz_scene_loader fuzz_checkpoint fuzz_snapshots fuzz_state_files; do
   echo "$h: $(ls "$corpus/$h" | wc -l) seeds, $(du -sk "$corpus/$h" | cut -f1) kB"
 done

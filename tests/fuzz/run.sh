@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs the three fuzz harnesses of a fuzzing build (cmake/fuzz.cmake), builds nothing:
+# Runs the four fuzz harnesses of a fuzzing build (cmake/fuzz.cmake), builds nothing:
 #   1. each harness once over its regression inputs (tests/fuzz/regressions/<harness>/, every past crash);
 #   2. each harness for SECONDS on a temporary copy of its seed corpus (tests/fuzz/corpus/<harness>/: the
 #      repository's corpus is never written to).
@@ -8,7 +8,7 @@
 #
 # Usage: tests/fuzz/run.sh [SECONDS] [BUILD_DIR]    defaults: 30 s each, build-fuzz (relative to the repository)
 #
-# Limits, the same for the three harnesses (each reader handles a typical input in well under a millisecond:
+# Limits, the same for the four harnesses (each reader handles a typical input in well under a millisecond:
 # about 4 000 (scenes) to 28 000 (checkpoints) inputs per second on one core under ASan and UBSan):
 #   -timeout=5          s per input. Every count these readers take from the input is checked against the bytes
 #                       that remain, so no input of -max_len bytes legitimately needs more than milliseconds
@@ -29,7 +29,7 @@ root=$(cd "$here/../.." && pwd)
 seconds=${1:-30}
 build=${2:-build-fuzz}
 [[ $build = /* ]] || { [[ -d $build ]] && build=$(cd "$build" && pwd) || build=$root/$build; }
-harnesses=(fuzz_scene_loader fuzz_checkpoint fuzz_snapshots)
+harnesses=(fuzz_scene_loader fuzz_checkpoint fuzz_snapshots fuzz_state_files)
 limits=(-timeout=5 -rss_limit_mb=1024 -malloc_limit_mb=256)
 
 for h in "${harnesses[@]}"; do
