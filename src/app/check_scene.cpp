@@ -380,6 +380,15 @@ void print_verify_advice(const Scene& s, const std::string& verify_dir) {
   }
 }
 
+// Where particles.from_file's disks come from: "  from_file: heap.dump (lammps_dump, 1200 disks, list entries
+// 3 .. 1202, content fnv1a64 0123456789abcdef)".
+void print_particle_file(const ParticleSource& ps) {
+  if (!ps.file) return;
+  const ParticleFile& f = *ps.file;
+  std::printf("  from_file: %s (%s, %zu disks, list entries %zu .. %zu, content fnv1a64 %s)\n", f.path.c_str(),
+              f.format.c_str(), f.lines.size(), f.first, f.first + f.lines.size() - 1, f.content_hash.c_str());
+}
+
 }  // namespace
 
 int check_command(const std::string& scene_file, const std::vector<Override>& overrides, const std::string& verify_dir) {
@@ -398,6 +407,7 @@ int check_command(const std::string& scene_file, const std::vector<Override>& ov
   print_chain(plan);
   std::printf("particles: %zu (%zu fixed), radius %.4g .. %.4g m, mass %.4g .. %.4g kg/m, total %.4g kg/m\n",
               p.size(), r.fixed, r.r_lo, r.r_hi, r.m_lo, r.m_hi, r.m_total);
+  print_particle_file(plan.chain.front().particles);
   std::printf("walls: %zu polylines, %zu elements\n", s.walls.size(), build_wall_segments(s.walls).size());
   print_laws(plan, r);
   print_terms(s);
