@@ -136,7 +136,13 @@ TEST(Resume, SigtermWritesACheckpointAndExits143) {
   spit(dir / "chute.json", chute());
   ASSERT_EQ(run_cli(dir, "chute.json -o ref").status, 0);
   const pid_t pid = testing::spawn_cli(dir, "chute.json -o run --set /output/checkpoint_every=0");
-  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  // The signal handler is installed after the scene is planned and before the output folder is made: wait for
+  // the folder (a loaded machine plans slowly; a fixed sleep sent the signal before the handler was there).
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(dir / "run") && std::chrono::steady_clock::now() < give_up) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
   kill(pid, SIGTERM);
   const int status = testing::wait_cli(pid);
   if (status == 0) GTEST_SKIP() << "the run finished before the signal";
