@@ -19,10 +19,17 @@ struct LammpsDeck {
   std::filesystem::path data;               // DIR/data.debrisbox: the disks (read_data)
   std::vector<std::string> approximations;  // one sentence each; empty when the deck is the scene exactly
   double steps = 0;                         // time steps the deck runs (time.end / time.dt)
+  std::vector<int> fixed_types;             // atom types of fixed and wall disks (particles.from_file's fixed_types)
+};
+
+struct LammpsExportOptions {
+  double time_origin = 0.0;  // s, the scene's clock at `start` (a chained scene's start.clock): steps = (end - it) / dt
 };
 
 // Writes the deck for `scene` started from `start` (initial_state(scene), or a settled state) into `dir`
 // (created if absent; each file written atomically). Throws SceneError for a setting LAMMPS cannot express.
 LammpsDeck export_lammps(const Scene& scene, const ParticleState& start, const std::filesystem::path& dir);
+LammpsDeck export_lammps(const Scene& scene, const ParticleState& start, const std::filesystem::path& dir,
+                         const LammpsExportOptions& options);
 
 }  // namespace debrisbox
