@@ -9,6 +9,7 @@
 #include "app/check_scene.h"
 #include "app/compare_runs.h"
 #include "app/export_command.h"
+#include "app/export_lammps_command.h"
 #include "app/render_run.h"
 #include "app/run_report.h"
 #include "app/run_scene.h"
@@ -44,6 +45,8 @@ struct Commands {
   std::string report_dir;
   CLI::App* export_state = nullptr;
   ExportOptions export_options;
+  std::vector<std::string> export_sets;
+  std::string export_cache;
   CLI::App* render = nullptr;
   RenderOptions render_options;
   CLI::App* sweep = nullptr;
@@ -106,14 +109,21 @@ void add_report_command(CLI::App& app, Commands& c) {
 }
 
 void add_export_command(CLI::App& app, Commands& c) {
-  c.export_state = app.add_subcommand("export", "write a run's state as a file another scene reads (particles.from_file)");
+  c.export_state = app.add_subcommand(
+      "export", "write a run's state as a file another scene reads (csv), or a scene as a LAMMPS deck (lammps)");
   ExportOptions& o = c.export_options;
-  c.export_state->add_option("format", o.format, "csv (the one format so far)")->required()->check(CLI::IsMember({"csv"}));
-  c.export_state->add_option("source", o.source, "a run folder (its checkpoints/final.ckpt) or a checkpoint file")
+  c.export_state->add_option("format", o.format, "csv (a run's state) or lammps (a scene's data file and input deck)")
+      ->required()
+      ->check(CLI::IsMember({"csv", "lammps"}));
+  c.export_state->add_option("source", o.source,
+                             "csv: a run folder (its checkpoints/final.ckpt) or a checkpoint file; lammps: a scene file")
       ->required()
       ->check(CLI::ExistingPath);
   c.export_state->add_option("-o,--output", o.output,
-                             "file to write (default RUN/state.csv, or the checkpoint's path with .csv)");
+                             "csv: file to write (default RUN/state.csv, or the checkpoint's path with .csv); lammps: "
+                             "folder (default out/<scene name>/lammps)");
+  c.export_state->add_option("--set", c.export_sets, std::string("lammps: ") + kSetHelp);
+  c.export_state->add_option("--cache", c.export_cache, "lammps: where a chained scene's prerequisite states are kept");
 }
 
 void add_render_command(CLI::App& app, Commands& c) {
@@ -169,6 +179,10 @@ int dispatch(const CLI::App& app, Commands& c) {
   if (*c.bench) return bench_command(c.bench_options);
   if (*c.compare) return compare_command(c.run_a, c.run_b, c.compare_every);
   if (*c.report) return report_command(c.report_dir);
+  if (*c.export_state && c.export_options.format == "lammps") {
+    return export_lammps_command({c.export_options.source, parse_overrides(c.export_sets), c.export_options.output,
+                                  c.export_cache});
+  }
   if (*c.export_state) return export_command(c.export_options);
   if (*c.render) return render_command(c.render_options);
   if (*c.sweep) {

@@ -457,6 +457,21 @@ RunRequest top_request(const RunOptions& options, const ScenePlan& plan) {
 
 }  // namespace
 
+std::optional<SceneStart> scene_start(const ScenePlan& plan, const std::string& cache_dir, bool quiet, int& status) {
+  RunRequest req;
+  req.plan = &plan;
+  req.index = plan.chain.size() - 1;
+  req.cache_dir = cache_dir.empty() ? fs::path("out") / ".cache" : fs::path(cache_dir);
+  req.end = plan.scene().time.end;
+  req.quiet = quiet;
+  req.top = true;
+  req.render = false;
+  req.checkpoint_every = plan.scene().output.checkpoint_every;
+  std::optional<StartState> s = start_state(req, status);
+  if (!s) return std::nullopt;
+  return SceneStart{std::move(s->particles), s->time_origin};
+}
+
 int run_command(const RunOptions& options) {
   ScenePlan plan;
   RunRequest req;

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "app/scene_plan.h"
+#include "model/particle_state.h"
 #include "scene/load_scene.h"
 
 namespace debrisbox {
@@ -26,5 +28,14 @@ struct RunOptions {
 
 // Runs and returns the exit status; prints errors to stderr.
 int run_command(const RunOptions& options);
+
+// The state the scene asked for in `plan` starts from, and its clock: the root's own particles, or a chained
+// scene's prerequisite state (taken from the cache in `cache_dir`, empty: out/.cache, or run into it, as a run
+// of the scene would). nullopt, with `status` the prerequisite's exit status, when a prerequisite failed.
+struct SceneStart {
+  ParticleState particles;
+  double time_origin = 0.0;
+};
+std::optional<SceneStart> scene_start(const ScenePlan& plan, const std::string& cache_dir, bool quiet, int& status);
 
 }  // namespace debrisbox
