@@ -200,6 +200,8 @@ LammpsDeck export_lammps(const Scene& scene, const ParticleState& start, const f
   spec.title = std::string("debrisbox ") + kVersion + " export of scene " + scene.name + " (" + scene.file + ")";
   spec.comments.push_back("The same model as debrisbox's: linear spring kn, dashpot eta_n, Fn = max(kn d - eta_n vn, 0)");
   spec.comments.push_back("(limit_damping), tangential spring ks and dashpot eta_s capped at mu Fn; disks of unit depth.");
+  spec.comments.push_back("damping tsuji's number is the e' whose Tsuji alpha(e') is debrisbox's 2 zeta(e) (negative for e "
+                          "below 0.08: a parameter of LAMMPS's polynomial, not a restitution).");
   spec.comments.push_back("Initial velocities are debrisbox's v(-dt/2) + g dt/2: LAMMPS's v(0) for the same leapfrog "
                           "positions (exact for a disk not touching at the start).");
   spec.comments.push_back(std::string("Approximations (") + (deck.approximations.empty() ? "none" : "each stated") + "):");

@@ -14,7 +14,9 @@ double tsuji_alpha(double e) {
 }
 
 double tsuji_restitution_for_alpha(double alpha) {
-  double lo = 0.0, hi = 1.0;  // alpha(lo) >= alpha >= alpha(hi)
+  // alpha decreases strictly on [-1, 1] (89.3 to 3e-4), and LAMMPS takes any number in its slot: the 2 zeta of a
+  // restitution below 0.08 (above alpha(0) = 1.2728) is reached by an e' < 0, a parameter of the polynomial.
+  double lo = -1.0, hi = 1.0;  // alpha(lo) >= alpha >= alpha(hi)
   for (int k = 0; k < 200 && hi - lo > 0.0; ++k) {
     const double mid = 0.5 * (lo + hi);
     if (mid == lo || mid == hi) break;
@@ -43,12 +45,6 @@ LammpsLaw lammps_law(const InteractionClass& c, const std::string& scene_file, c
                        "a restitution below 0.9995 or exactly 1 for LAMMPS (damping tsuji's alpha is 3e-4 at e = 1), "
                        "or explicit dashpots eta_n and eta_s",
                        format_double(c.restitution));
-    }
-    if (two_zeta > tsuji_alpha(0.0)) {
-      throw SceneError(scene_file, json_path + "/restitution",
-                       "a restitution of at least 0.08 for LAMMPS (damping tsuji reaches 2 zeta = 1.2728 at most), "
-                       "or explicit dashpots eta_n and eta_s",
-                       format_double(c.restitution) + " (2 zeta = " + format_double(two_zeta) + ")");
     }
     l.tsuji = true;
     l.damping = tsuji_restitution_for_alpha(two_zeta);

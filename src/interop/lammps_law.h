@@ -13,7 +13,9 @@
 //   whose alpha(e') = 2 zeta(e), and xgammat = sqrt(ks / kn). Exact up to the inversion's round-off.
 // Refused (SceneError at the class's JSON path): rolling resistance (LAMMPS's `rolling sds` is a spring-
 // dashpot-slider, not debrisbox's constant torque), a tangential dashpot without a normal one (xgammat is
-// relative to it), and a restitution so low that 2 zeta exceeds alpha(0) = 1.2728 (e below about 0.075).
+// relative to it), and a restitution in (0.9995, 1), whose 2 zeta is below alpha(1) = 3e-4. A restitution below
+// about 0.08 (2 zeta above alpha(0) = 1.2728) maps to an e' < 0: LAMMPS evaluates the polynomial there too (it
+// checks no range), and it decreases strictly on [-1, 1], so the dashpot is still exact; the deck says so.
 #pragma once
 
 #include <string>
@@ -32,7 +34,7 @@ struct LammpsLaw {
 
 // Tsuji's polynomial as LAMMPS 2021 evaluates it (pair_granular.cpp, `damping tsuji`).
 double tsuji_alpha(double e);
-// The e' in (0, 1] with tsuji_alpha(e') = alpha (bisection; alpha decreases from 1.2728 at 0 to ~0 at 1).
+// The e' in [-1, 1] with tsuji_alpha(e') = alpha (bisection; alpha decreases from 89.3 at -1 to 3e-4 at 1).
 double tsuji_restitution_for_alpha(double alpha);
 
 // The class at `json_path` (e.g. "/contact/particle_particle", "/contact/pairs/2") of `scene_file`.

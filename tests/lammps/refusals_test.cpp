@@ -36,8 +36,8 @@ TEST(LammpsRefusals, RollingResistance) {
                  "/contact/particle_particle/rolling_resistance");
 }
 
-TEST(LammpsRefusals, RestitutionBelowTsujisRange) {
-  expect_refused("restitution", scene_with(R"("restitution": 0.05)", ""), "/contact/particle_particle/restitution");
+TEST(LammpsRefusals, RestitutionAboveTsujisRange) {
+  expect_refused("restitution", scene_with(R"("restitution": 0.9999)", ""), "/contact/particle_particle/restitution");
 }
 
 TEST(LammpsRefusals, TangentialDashpotWithoutNormalOne) {
@@ -45,7 +45,7 @@ TEST(LammpsRefusals, TangentialDashpotWithoutNormalOne) {
 }
 
 TEST(LammpsRefusals, ParticleWallClassNamedWhenItIsTheOneRefused) {
-  expect_refused("wall", scene_with(R"("eta_n": 100, "eta_s": 50}, "particle_wall": {"kn": 1e6, "ks": 5e5, "mu": 0.5, "restitution": 0.01)",
+  expect_refused("wall", scene_with(R"("eta_n": 100, "eta_s": 50}, "particle_wall": {"kn": 1e6, "ks": 5e5, "mu": 0.5, "restitution": 0.9999)",
                                     R"(, "geometry": {"walls": [{"name": "floor", "points": [[-2, -1], [2, -1]]}]})"),
                  "/contact/particle_wall/restitution");
 }

@@ -44,15 +44,18 @@ Rebound rebound(const std::string& name, const std::string& scene) {
   return b;
 }
 
-TEST(LammpsRestitution, HeadOnPairFromRestitution) {
-  const double e = 0.5;
-  const Rebound b = rebound("pair", head_on_scene(R"("restitution": 0.5)", false));
-  RecordProperty("lammps_vx", std::to_string(b.lammps));
+void head_on_pair(double e) {
+  const Rebound b = rebound("pair", head_on_scene("\"restitution\": " + std::to_string(e), false));
   EXPECT_NEAR(b.lammps, b.debrisbox, 1e-9) << "LAMMPS " << b.lammps << ", debrisbox " << b.debrisbox;
   EXPECT_NEAR(-b.debrisbox, clipped_restitution(e), 2e-3);
-  std::printf("head-on pair, e = 0.5: LAMMPS %.15g, debrisbox %.15g m/s (difference %.3g), clipped e %.6g\n",
-              b.lammps, b.debrisbox, b.lammps - b.debrisbox, clipped_restitution(e));
+  std::printf("head-on pair, e = %.2f: LAMMPS %.15g, debrisbox %.15g m/s (difference %.3g), clipped e %.6g\n",
+              e, b.lammps, b.debrisbox, b.lammps - b.debrisbox, clipped_restitution(e));
 }
+
+TEST(LammpsRestitution, HeadOnPairFromRestitution) { head_on_pair(0.5); }
+
+// Below e = 0.08 the Tsuji slot holds an e' < 0 (interop/lammps_law.h): still the same dashpot.
+TEST(LammpsRestitution, HeadOnPairFromALowRestitution) { head_on_pair(0.05); }
 
 TEST(LammpsRestitution, DiskOnFixedDiskFromDashpots) {
   const Rebound b = rebound("fixed", head_on_scene(R"("eta_n": 2e4, "eta_s": 1e4)", true));
