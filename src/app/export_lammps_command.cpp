@@ -27,7 +27,9 @@ int export_lammps_command(const ExportLammpsOptions& options) {
   const fs::path dir = options.output.empty() ? fs::path("out") / plan.scene().name / "lammps" : fs::path(options.output);
   LammpsDeck deck;
   try {
-    deck = export_lammps(plan.scene(), start->particles, dir, LammpsExportOptions{start->time_origin});
+    // The run's own domain: a chained scene's default is its root's, not its start state's.
+    const LammpsExportOptions o{start->time_origin, scene_domain(plan.scene(), plan.root_state)};
+    deck = export_lammps(plan.scene(), start->particles, dir, o);
   } catch (const SceneError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitBadInput;

@@ -177,7 +177,7 @@ LammpsDeck export_lammps(const Scene& scene, const ParticleState& start, const f
   types.rows = 1 + scene.materials.size();
   LammpsDeckSpec spec;
   spec.types = types;
-  const Domain domain = default_domain(scene, start);
+  const Domain domain = options.domain ? *options.domain : default_domain(scene, start);
   const LammpsWalls walls = lammps_walls(scene, start, domain);
   std::vector<LammpsAtom> atoms = scene_atoms(scene, start, types);
   for (const LammpsWallDisk& w : walls.disks) atoms.push_back({w.position, w.radius, {}, 0.0, types.wall(w.material)});

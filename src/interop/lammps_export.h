@@ -6,6 +6,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,9 @@ struct LammpsDeck {
 
 struct LammpsExportOptions {
   double time_origin = 0.0;  // s, the scene's clock at `start` (a chained scene's start.clock): steps = (end - it) / dt
+  // The domain the run uses (app/scene_plan.h, scene_domain: a chained scene's default is built from its root's
+  // particles); absent: the scene's, or that default built from `start`.
+  std::optional<Domain> domain;
 };
 
 // Writes the deck for `scene` started from `start` (initial_state(scene), or a settled state) into `dir`
