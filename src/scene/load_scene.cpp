@@ -224,7 +224,16 @@ Water read_water(const JsonReader& w) {
 }
 
 // The keys of `output`.
-const JsonReader::Keys kOutputKeys = {"series", "checkpoints", "checkpoint_every", "front_direction", "frames"};
+const JsonReader::Keys kOutputKeys = {"series", "checkpoints", "checkpoint_every", "front_direction", "frames", "vtk"};
+
+// `output.vtk` of an `output` object (which must have it); the interval defaults to the scene's output interval.
+VtkSettings read_vtk_settings(const JsonReader& o, double output_interval) {
+  const JsonReader v = o.object("vtk", {"interval", "contacts"}, "an object {\"interval\": s, \"contacts\": false}");
+  VtkSettings vtk;
+  vtk.interval = v.number_or("interval", output_interval, NumberRule::positive(), "s");
+  vtk.contacts = v.boolean_or("contacts", false);
+  return vtk;
+}
 
 // `output.frames` of an `output` object (which must have it).
 FrameSettings read_frame_settings(const JsonReader& o) {
@@ -524,11 +533,12 @@ WatchdogSettings read_watchdog(const JsonReader& r) {
 }
 
 // `checkpoint_paths` receives the JSON path of each checkpoint time, for the cross-field check.
-OutputSettings read_output(const JsonReader& r, std::vector<std::string>& checkpoint_paths) {
+OutputSettings read_output(const JsonReader& r, double output_interval, std::vector<std::string>& checkpoint_paths) {
   const OutputSettings defaults;
   OutputSettings out;
   const JsonReader o = r.object_or_empty("output", kOutputKeys);
   if (o.has("frames")) out.frames = read_frame_settings(o);
+  if (o.has("vtk")) out.vtk = read_vtk_settings(o, output_interval);
   out.series = o.boolean_or("series", defaults.series);
   double prev = 0.0;
   bool first = true;
@@ -549,6 +559,10 @@ OutputSettings read_output(const JsonReader& r, std::vector<std::string>& checkp
 // ---- rules between fields, checked once every field has been read ----
 
 void check_output_interval(const json& root, const std::string& file, const Scene& s) {
+  if (s.output.vtk && s.output.vtk->interval < s.time.dt && root.at("output").at("vtk").contains("interval")) {
+    throw SceneError(file, "/output/vtk/interval", "a number >= time.dt = " + format_number(s.time.dt) + " (s)",
+                     JsonReader::show(root.at("output").at("vtk").at("interval")));
+  }
   if (s.time.output_interval >= s.time.dt) return;
   const std::string expected = "a number >= time.dt = " + format_number(s.time.dt) + " (s)";
   const bool given = root.at("time").contains("output_interval");
@@ -692,7 +706,7 @@ Scene build_scene(const json& root, const std::string& file) {
   if (r.has("domain")) s.domain = read_domain(r.object("domain", {"min", "max"}, "an object {\"min\": [x, y], \"max\": [x, y]}"));
   s.watchdog = read_watchdog(r);
   std::vector<std::string> checkpoint_paths;
-  s.output = read_output(r, checkpoint_paths);
+  s.output = read_output(r, s.time.output_interval, checkpoint_paths);
 
   check_output_interval(root, file, s);
   check_bed(file, s);

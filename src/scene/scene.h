@@ -232,8 +232,15 @@ struct FrameSettings {
   bool video = true;            // <scene>.mp4 next to the frames
 };
 
+// `output.vtk`: VTK XML PolyData files of the run for ParaView (app/vtk_output.h).
+struct VtkSettings {
+  double interval = 0.0;   // s of simulated time between files (the loader puts time.output_interval when absent)
+  bool contacts = false;   // also the contact network (touching pairs as lines with their normal force)
+};
+
 struct OutputSettings {
   std::optional<FrameSettings> frames;
+  std::optional<VtkSettings> vtk;      // absent: no vtk/ folder, nothing computed
   bool series = true;                  // series.csv
   std::vector<double> checkpoints;     // s, simulated times at which a checkpoint is written
   double checkpoint_every = 60.0;      // s of wall time between rolling checkpoints (0: none), for the scene's
