@@ -32,6 +32,14 @@ int video_threads() {
 
 }  // namespace
 
+RadiusClasses scene_radius_classes(const Scene& scene, double boulder_radius) {
+  RadiusClasses classes;
+  // Log-normal radii are clipped below the boulders, so the boulder class holds the boulders alone.
+  classes.boulder_radius = boulder_radius;
+  classes.upper = scene.output.frames ? scene.output.frames->radius_classes : FrameSettings{}.radius_classes;
+  return classes;
+}
+
 FrameSnapshot make_frame_snapshot(const Simulation& sim, const RadiusClasses& classes) {
   FrameSnapshot f;
   f.time = sim.time();
@@ -100,10 +108,8 @@ FrameOutput::FrameOutput(const Scene& scene, fs::path out_dir, Vec2d dir, double
       resumed_from_(std::move(resumed_from)),
       provenance_(std::move(provenance)),
       settings_(*scene.output.frames),
-      front_direction_(dir) {
-  // The generator's boulders, and only they, form the last class (log-normal radii are clipped below them).
-  classes_.boulder_radius = boulder_radius;
-  classes_.upper = settings_.radius_classes;
+      front_direction_(dir),
+      classes_(scene_radius_classes(scene, boulder_radius)) {
   every_ = std::max<std::int64_t>(1, std::llround(1.0 / (settings_.fps * scene.time.dt)));
   video_ = settings_.video ? out_dir_ / (scene.name + ".mp4") : fs::path();
 }

@@ -26,6 +26,10 @@
 
 namespace debrisbox {
 
+// The radius classes of a scene's outputs (frames, vtk): its frames' bounds (the paper's drag classes without
+// frames), and the generator's boulders, and only they, as the last class (`boulder_radius`, 0: none).
+RadiusClasses scene_radius_classes(const Scene& scene, double boulder_radius);
+
 FrameSnapshot make_frame_snapshot(const Simulation& sim, const RadiusClasses& classes);
 
 RenderStyle frame_style(const FrameSettings& f, const RadiusClasses& classes);
