@@ -153,6 +153,21 @@ void print_terms(const Scene& s) {
   }
 }
 
+// What the run will write besides summary.json and its final checkpoint.
+void print_outputs(const Scene& s) {
+  std::printf("outputs: series.csv %s, %zu scheduled checkpoints", s.output.series ? "on" : "off",
+              s.output.checkpoints.size());
+  if (s.output.frames) std::printf(", frames at %.4g fps%s", s.output.frames->fps, s.output.frames->video ? " and video" : "");
+  if (s.output.vtk) {
+    const double t0 = s.start ? (s.start->clock ? *s.start->clock : s.start->at) : 0.0;
+    const double every = std::max(1.0, std::round(s.output.vtk->interval / s.time.dt));  // steps, as the run
+    const double times = std::floor(std::round((s.time.end - t0) / s.time.dt) / every) + 1.0;
+    std::printf(", vtk/run.pvd every %.4g s (%.0f times: disks%s%s)", every * s.time.dt, times,
+                s.walls.empty() ? "" : ", walls", s.output.vtk->contacts ? ", contacts" : "");
+  }
+  std::printf("\n");
+}
+
 // The step against its limit, and what the run will cost.
 void print_time_and_cost(const Scene& s, const StepLimit& lim, std::size_t particles) {
   std::printf("time step: dt %.4g s, critical %.4g s (2 sqrt(m_min/K_max), m_min %.4g kg, K_max %.4g N/m, damping ratio "
@@ -402,6 +417,7 @@ int check_command(const std::string& scene_file, const std::vector<Override>& ov
   print_laws(plan, r);
   print_terms(s);
   print_time_and_cost(s, plan.limits.back(), p.size());
+  print_outputs(s);
   print_expected_error(s.time.dt / plan.limits.back().critical);
   const PlausibleSpeed v = plausible_speed(s, p, scene_domain(s, p));
   print_speeds(s, v, r.r_lo);

@@ -72,7 +72,8 @@ std::vector<std::string> OutputFolder::clear_leftovers(bool fresh_start) {
   const auto remove = [&](const fs::path& p) {
     if (fs::remove(p, ec)) removed.push_back(fs::relative(p, dir_, ec).string());
   };
-  for (const fs::path& sub : {dir_, dir_ / "checkpoints", dir_ / "frames", dir_ / "fields", dir_ / "plots"}) {
+  for (const fs::path& sub :
+       {dir_, dir_ / "checkpoints", dir_ / "frames", dir_ / "fields", dir_ / "plots", dir_ / "vtk"}) {
     if (!fs::is_directory(sub, ec)) continue;
     for (const auto& e : fs::directory_iterator(sub, ec)) {
       if (stale_temporary(e.path().filename().string())) remove(e.path());

@@ -12,6 +12,7 @@
 #include "analysis/series.h"
 #include "analysis/wall_probe.h"
 #include "app/frame_output.h"
+#include "app/vtk_output.h"
 #include "app/interrupt.h"
 #include "app/output_folder.h"
 #include "app/progress.h"
@@ -187,11 +188,17 @@ void add_observers(RunLoop& loop, const RunRequest& req, const Simulation& sim) 
   if (scene.lesson && req.top) loop.add(make_lesson_measure(LessonContext{scene, req.out_dir, prov}));
   const fs::path series_file = scene.output.series ? req.out_dir / "series.csv" : fs::path();
   loop.add(std::make_unique<Series>(series_file, prov, scene.output.front_direction));
+  const auto& gen = req.plan->chain.front().particles.generator;
+  const double boulder_radius = gen ? gen->boulder_radius : 0.0;
+  const fs::path resumed_from = req.resume ? req.resume->run_dir : fs::path();
   // The renderer is only initialised when the scene asks for frames (and not for prerequisites).
   if (req.top && req.render && scene.output.frames) {
-    const auto& gen = req.plan->chain.front().particles.generator;
-    loop.add(std::make_unique<FrameOutput>(scene, req.out_dir, push, gen ? gen->boulder_radius : 0.0, prov,
-                                           req.resume ? req.resume->run_dir : fs::path()));
+    loop.add(std::make_unique<FrameOutput>(scene, req.out_dir, push, boulder_radius, prov, resumed_from));
+  }
+  // ParaView files, as the frames only for the scene asked for; not drawings, so --no-render keeps them.
+  if (req.top && scene.output.vtk) {
+    loop.add(std::make_unique<VtkOutput>(scene, req.out_dir, scene_radius_classes(scene, boulder_radius), prov,
+                                         resumed_from));
   }
   loop.add(std::make_unique<Progress>(scene.name, sim, req.end, !req.quiet && stderr_is_terminal()));
 }
