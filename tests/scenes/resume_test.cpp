@@ -29,9 +29,9 @@ using testing::spit;
 namespace fs = std::filesystem;
 
 // 400 disks released on a 30-degree chute (the slope's frame: gravity tilted) against a dam that records
-// forces, with the flow analyses, a scheduled checkpoint, frames and a video: every kind of output. A rolling
-// checkpoint every 0.3 s of wall time, so that a kill finds one (each makes every file durable: fsyncs, which
-// on some disks cost tens of milliseconds).
+// forces, with the flow analyses, a scheduled checkpoint, frames and a video, ParaView files with the contact
+// network: every kind of output. A rolling checkpoint every 0.3 s of wall time, so that a kill finds one (each
+// makes every file durable: fsyncs, which on some disks cost tens of milliseconds).
 std::string chute(const std::string& end = "3.0", const std::string& checkpoint = "1.2") {
   return R"({
     "name": "chute",
@@ -46,7 +46,7 @@ std::string chute(const std::string& end = "3.0", const std::string& checkpoint 
     "analysis": {"bed": "bed", "profiles": {"times": [1.0, 2.0]}, "fields": {"times": [1.5]}},
     "time": {"dt": 2.5e-4, "end": )" + end + R"(, "output_interval": 0.05},
     "output": {"checkpoints": [)" + checkpoint + R"(], "checkpoint_every": 0.3,
-               "frames": {"fps": 20, "width": 160, "height": 96}}})";
+               "frames": {"fps": 20, "width": 160, "height": 96}, "vtk": {"interval": 0.1, "contacts": true}}})";
 }
 
 std::set<std::string> files_of(const fs::path& dir) {
@@ -247,7 +247,9 @@ TEST(Resume, AFullDiskFailsNamingTheFileAndKeepsEarlierOutputsIntact) {
   const SmallFileSystem small(mnt, "size=1536k");
   if (!small.mounted()) GTEST_SKIP() << "cannot mount a small tmpfs (needs root): " << std::strerror(small.error());
   spit(dir / "chute.json", chute("3.0"));
-  const auto r = run_cli(dir, "chute.json -o small/out --set /output/frames/width=480 --set /output/frames/height=288");
+  // The ParaView files only at the start and the end: the frames and checkpoints fill the disk, as before them.
+  const auto r = run_cli(dir, "chute.json -o small/out --set /output/frames/width=480 --set /output/frames/height=288"
+                              " --set /output/vtk/interval=3 --set /output/vtk/contacts=false");
   const std::set<std::string> left = files_of(mnt / "out");
   std::vector<std::string> checkpoints, csvs;
   for (const std::string& f : left) {
