@@ -77,7 +77,7 @@ VtkPolyData vtk_walls(const Simulation& sim) {
     wall.values.push_back(s.wall);
     records.values.push_back(s.records ? 1 : 0);
     force.values.insert(force.values.end(), {fx, fy, 0.0});
-    normal.values.push_back(-side * (-fx * s.uy + fy * s.ux));
+    normal.values.push_back(0.0 - side * (-fx * s.uy + fy * s.ux));  // 0.0 - : no -0 on unloaded elements
     tangential.values.push_back(fx * s.ux + fy * s.uy);
   }
   d.cell_data = {std::move(wall), std::move(records), std::move(force), std::move(normal), std::move(tangential)};
