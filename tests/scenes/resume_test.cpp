@@ -168,6 +168,7 @@ TEST(Resume, AFreshRunClearsWhatAKilledRunLeft) {
   const std::string dead = "999999999";
   for (const std::string& f : std::vector<std::string>{".series.csv.tmp." + dead, ".chute.mp4.tmp." + dead,
                                                        "checkpoints/.t1.ckpt.tmp." + dead, ".snapshots.bin.partial",
+                                                       "vtk/.disks_00003.vtp.tmp." + dead,
                                                        "checkpoints/auto.ckpt", "summary.json"}) {
     spit(dir / "out" / f, "left by a killed run");
   }
