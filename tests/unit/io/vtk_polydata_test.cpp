@@ -40,7 +40,9 @@ TEST(VtkPolyData, DoublesRoundTripWithSeventeenDigits) {
   const std::size_t at = xml.find("0.33333333333333331");
   ASSERT_NE(at, std::string::npos) << xml;
   EXPECT_EQ(std::strtod(xml.c_str() + at, nullptr), 1.0 / 3.0);
-  EXPECT_TRUE(contains(xml, "1.0000000000000001e-300")) << xml;
+  const std::size_t tiny = xml.find("e-300");
+  ASSERT_NE(tiny, std::string::npos) << xml;
+  EXPECT_EQ(std::strtod(xml.c_str() + xml.rfind(' ', tiny) + 1, nullptr), 1e-300) << xml;
 }
 
 TEST(VtkPolyData, ACommentWithDoubleDashesStaysAComment) {

@@ -21,7 +21,8 @@ Scene row_on_floor() {
                                                  {"position": [0.99, 0.6], "radius": 0.5, "velocity": [-0.2, 0]},
                                                  {"position": [5, 0.49], "radius": 0.5}]},
     "geometry": {"walls": [{"name": "floor", "points": [[-3, 0], [8, 0]]}]},
-    "contact": {"particle_particle": {"kn": 1e6, "ks": 5e5, "mu": 0.5, "eta_n": 100, "eta_s": 10}},
+    "contact": {"particle_particle": {"kn": 1e6, "ks": 5e5, "mu": 0.5, "eta_n": 100, "eta_s": 10},
+                "particle_wall": {"kn": 1e6, "ks": 5e5, "mu": 0.5, "eta_n": 100, "eta_s": 10}},
     "time": {"dt": 1e-4, "end": 1}})",
                          "row.json");
 }
