@@ -1,6 +1,6 @@
 #include "io/vtk_polydata.h"
 
-#include <cstdio>
+#include <charconv>
 #include <stdexcept>
 
 namespace debrisbox {
@@ -29,16 +29,18 @@ std::string xml_attribute(const std::string& text) {
   return out;
 }
 
+// The shortest text that reads back as exactly this double (std::to_chars): as exact as %.17g, a third
+// shorter and several times faster to make, which is most of what a file costs.
 void append_double(std::string& out, double v) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  out += buf;
+  const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, r.ptr);
 }
 
 void append_int(std::string& out, std::int64_t v) {
   char buf[24];
-  std::snprintf(buf, sizeof buf, "%lld", static_cast<long long>(v));
-  out += buf;
+  const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, r.ptr);
 }
 
 // Values separated by spaces, a line break every `per_line`.

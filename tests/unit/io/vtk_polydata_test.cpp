@@ -1,5 +1,5 @@
 // VTK XML PolyData and its collection (src/io/vtk_polydata.h): the counts and arrays ParaView reads, doubles
-// that round-trip, a provenance comment that stays a comment, and arrays of the wrong length refused.
+// that read back exactly, a provenance comment that stays a comment, and arrays of the wrong length refused.
 #include "io/vtk_polydata.h"
 
 #include <gtest/gtest.h>
@@ -28,16 +28,16 @@ TEST(VtkPolyData, WritesCountsArraysAndTheTimeValue) {
   const std::string xml = vtk_polydata_xml(two_points_one_line(), "debrisbox 0.5.0, scene box (box.json, hash ab)");
   EXPECT_EQ(xml.rfind("<?xml version=\"1.0\"?>\n<!-- debrisbox 0.5.0, scene box (box.json, hash ab) -->\n", 0), 0u) << xml;
   EXPECT_TRUE(contains(xml, "NumberOfPoints=\"2\" NumberOfVerts=\"0\" NumberOfLines=\"1\"")) << xml;
-  EXPECT_TRUE(contains(xml, "Name=\"TimeValue\" NumberOfTuples=\"1\" format=\"ascii\">0.10000000000000001<")) << xml;
+  EXPECT_TRUE(contains(xml, "Name=\"TimeValue\" NumberOfTuples=\"1\" format=\"ascii\">0.1<")) << xml;
   EXPECT_TRUE(contains(xml, "type=\"Int64\" Name=\"id\" NumberOfComponents=\"1\" format=\"ascii\">\n          7 42\n"));
   EXPECT_TRUE(contains(xml, "type=\"Float64\" Name=\"normal_force\"")) << xml;
   EXPECT_TRUE(contains(xml, "Name=\"connectivity\" NumberOfComponents=\"1\" format=\"ascii\">\n          0 1\n"));
   EXPECT_TRUE(contains(xml, "Name=\"offsets\" NumberOfComponents=\"1\" format=\"ascii\">\n          2\n"));
 }
 
-TEST(VtkPolyData, DoublesRoundTripWithSeventeenDigits) {
+TEST(VtkPolyData, DoublesAreTheShortestTextThatReadsBackExactly) {
   const std::string xml = vtk_polydata_xml(two_points_one_line(), "x");
-  const std::size_t at = xml.find("0.33333333333333331");
+  const std::size_t at = xml.find("0.3333333333333333 ");
   ASSERT_NE(at, std::string::npos) << xml;
   EXPECT_EQ(std::strtod(xml.c_str() + at, nullptr), 1.0 / 3.0);
   const std::size_t tiny = xml.find("e-300");
@@ -75,7 +75,7 @@ TEST(PvdCollection, ListsEveryEntryWithItsTimestepAndPart) {
   EXPECT_TRUE(contains(xml, "<!-- prov -->")) << xml;
   EXPECT_TRUE(contains(xml, "<VTKFile type=\"Collection\"")) << xml;
   EXPECT_TRUE(contains(xml, "<DataSet timestep=\"0\" part=\"0\" file=\"disks_00000.vtp\"/>\n")) << xml;
-  EXPECT_TRUE(contains(xml, "<DataSet timestep=\"0.050000000000000003\" part=\"1\" file=\"walls.vtp\"/>\n")) << xml;
+  EXPECT_TRUE(contains(xml, "<DataSet timestep=\"0.05\" part=\"1\" file=\"walls.vtp\"/>\n")) << xml;
 }
 
 }  // namespace
