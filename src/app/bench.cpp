@@ -8,6 +8,7 @@
 #include <string>
 
 #include "app/bench_frames.h"
+#include "app/bench_scenes.h"
 #include "app/scene_plan.h"
 #include "io/atomic_file.h"
 #include "scene/load_scene.h"
@@ -20,78 +21,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// A box of log-normal disks (median 0.3 m, sigma 0.25, clip 0.15..0.6 m, Table 1 law), generated loose
-// over a floor W long and settled under gravity: the "pile". Releasing its downstream gate under gravity
-// tilted by 30 degrees gives the "collapse", a dense granular flow down a slope.
-struct BenchSetup {
-  Scene scene;
-  ParticleState settled;
-  double width = 0.0;
-  double height = 0.0;
-};
-
-std::string box_scene_json(int n, double width, double height, bool water) {
-  const double floor_length = 12.0 * width;
-  nlohmann::json j = {
-      {"name", "bench"},
-      {"particles",
-       {{"generator",
-         {{"region", {{"min", {0.0, 0.0}}, {"max", {width, height}}}},
-          {"count", n},
-          {"median_radius", 0.3},
-          {"sigma", 0.25},
-          {"min_radius", 0.15},
-          {"max_radius", 0.6},
-          {"seed", 7}}}}},
-      {"geometry",
-       {{"walls",
-         {{{"name", "floor"}, {"points", {{0.0, height}, {0.0, 0.0}, {floor_length, 0.0}}}},
-          {{"name", "gate"}, {"points", {{width, 0.0}, {width, height}}}}}}}},
-      {"contact",
-       {{"particle_particle", {{"kn", 9e6}, {"ks", 3e6}, {"mu", 0.1}, {"eta_n", 2e3}, {"eta_s", 1e3}}},
-        {"particle_wall", {{"kn", 9e6}, {"ks", 3e6}, {"mu", 0.1}, {"restitution", 0.05}}}}},
-      {"time", {{"dt", 2.5e-4}, {"end", 100.0}, {"output_interval", 0.05}}}};
-  if (water) {
-    j["water"] = {{"density", 1500},
-                  {"drag_coefficients",
-                   {{{"below_radius", 0.5}, {"cd", 0.70}}, {{"below_radius", 0.75}, {"cd", 0.66}}, {{"cd", 0.80}}}}};
-  }
-  return j.dump();
-}
-
 double touching_per_particle(const Simulation& sim) {
   return static_cast<double>(sim.measure_contacts().touching) / static_cast<double>(sim.alive_count());
-}
-
-BenchSetup settle_box(int n) {
-  BenchSetup b;
-  // Settled packing ~0.8 of log-normal disks (mean r^2 ~ 0.1 m^2): solid area n * 0.31 m^2; a block
-  // twice as wide as high. Generated loose (random sequential addition, packing ~0.45) in a taller box.
-  const double settled_area = n * 0.39;
-  b.width = std::sqrt(2.0 * settled_area);
-  const double height = 1.9 * settled_area / b.width;
-  b.height = height;
-  b.scene = load_scene_text(box_scene_json(n, b.width, height, false), "bench.json");
-  ParticleState state = initial_state(b.scene);
-  // Settling is not measured: a larger step and strong global damping bring the pile to rest quickly.
-  ModelTerms terms = ModelTerms::from_scene(b.scene);
-  terms.dt = 1.5e-3;
-  terms.damping = GlobalDamping{2e3, 50.0};
-  Simulation sim(terms, build_wall_segments(b.scene.walls), std::move(state), 0.0, 0);
-  // Fall, then settle until the mean speed is below 1 cm/s (at most 15 s more).
-  const double fall = std::sqrt(2.0 * height / 9.81);
-  const auto fall_steps = static_cast<std::int64_t>(fall / terms.dt);
-  for (std::int64_t k = 0; k < fall_steps; ++k) sim.step();
-  for (int chunk = 0; chunk < 100; ++chunk) {
-    for (int k = 0; k < 100; ++k) sim.step();
-    double speed = 0.0;
-    const ParticleState& s = sim.state();
-    for (std::size_t i = 0; i < s.size(); ++i) speed += std::hypot(s.vx[i], s.vy[i]);
-    if (speed / static_cast<double>(s.size()) < 0.01) break;
-  }
-  b.settled = sim.state();
-  for (std::size_t i = 0; i < b.settled.size(); ++i) b.settled.vx[i] = b.settled.vy[i] = b.settled.omega[i] = 0.0;
-  return b;
 }
 
 struct BenchResult {
@@ -128,9 +59,8 @@ BenchResult measure(const std::string& name, Simulation& sim, double min_seconds
 }
 
 Simulation collapse(const BenchSetup& b, bool water) {
-  Scene scene = water ? load_scene_text(box_scene_json(static_cast<int>(b.settled.size()), b.width, b.height, true),
-                                        "bench.json")
-                      : b.scene;
+  const BoxScene wet{static_cast<int>(b.settled.size()), b.width, b.height, 12.0 * b.width, true};
+  Scene scene = water ? load_scene_text(box_scene_json(wet), "bench.json") : b.scene;
   ModelTerms terms = ModelTerms::from_scene(scene);
   const double theta = 30.0 * M_PI / 180.0;
   terms.gravity = {9.81 * std::sin(theta), -9.81 * std::cos(theta)};
