@@ -90,10 +90,16 @@ void add_bench_command(CLI::App& app, Commands& c) {
   BenchOptions& o = c.bench_options;
   c.bench->add_option("--sizes", o.sizes, "particle counts (default 1000 10000 100000)");
   c.bench->add_option("--seconds", o.min_seconds, "minimum measured wall time per case (s)");
-  c.bench->add_option("--steps", o.steps, "measure exactly this many steps per case (for callgrind)");
+  c.bench->add_option("--steps", o.steps,
+                      "measure exactly this many steps per case (for callgrind; with --vs-lammps: instead of 1e7 "
+                      "particle-steps per case)");
   c.bench->add_option("--csv", o.csv, "also write the results to this CSV file");
   c.bench->add_option("--case", o.cases,
-                      "cases to run: collapse, pile (default both), frames (the cost of a frame at four sizes)");
+                      "cases to run: collapse, pile (default both), frames (the cost of a frame at four sizes); with "
+                      "--vs-lammps: flow, pile (default both)");
+  c.bench->add_flag("--vs-lammps", o.vs_lammps,
+                    "time the same exported scenes in debrisbox and LAMMPS (lmp, mpirun on PATH), interleaved");
+  c.bench->add_option("--repetitions", o.repetitions, "with --vs-lammps: runs of each program per case (median)");
 }
 
 void add_compare_command(CLI::App& app, Commands& c) {

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "app/bench_frames.h"
+#include "app/bench_lammps.h"
 #include "app/bench_scenes.h"
 #include "app/scene_plan.h"
 #include "io/atomic_file.h"
@@ -68,9 +69,22 @@ Simulation collapse(const BenchSetup& b, bool water) {
   return Simulation(terms, build_wall_segments(walls), b.settled, 0.0, 0);
 }
 
+VsLammpsOptions vs_lammps_options(const BenchOptions& o) {
+  VsLammpsOptions v;
+  v.sizes = o.sizes;
+  if (!o.cases.empty()) v.cases = o.cases;
+  v.steps = o.steps;
+  v.repetitions = o.repetitions;
+  v.csv = o.csv;
+  return v;
+}
+
 }  // namespace
 
-int bench_command(const BenchOptions& options) {
+int bench_command(const BenchOptions& given) {
+  if (given.vs_lammps) return bench_vs_lammps(vs_lammps_options(given));
+  BenchOptions options = given;
+  if (options.cases.empty()) options.cases = {"collapse", "pile"};
   const auto wants = [&](const std::string& c) {
     return std::find(options.cases.begin(), options.cases.end(), c) != options.cases.end();
   };

@@ -11,7 +11,7 @@ namespace debrisbox {
 
 namespace {
 
-constexpr double kParticleStepsPerCase = 2e7;
+constexpr double kParticleStepsPerCase = 1e7;
 
 }  // namespace
 

@@ -29,7 +29,7 @@ struct VsLammpsCase {
   std::int64_t steps = 0;
 };
 
-// Steps a case runs by default: 2·10⁷ particle-steps (a few seconds of LAMMPS on one core), at least 100.
+// Steps a case runs by default: 10⁷ particle-steps (a few seconds of LAMMPS on one core), at least 100.
 std::int64_t default_steps(int disks);
 
 // The cases in the order they run: the flow first, then a pile per size.

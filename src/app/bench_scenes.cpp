@@ -13,6 +13,8 @@ namespace debrisbox {
 
 namespace {
 
+constexpr double kSlope = 30.0 * M_PI / 180.0;
+
 nlohmann::json log_normal_generator(int n, Vec2d min, Vec2d max) {
   return {{"region", {{"min", {min.x, min.y}}, {"max", {max.x, max.y}}}},
           {"count", n},
@@ -78,6 +80,44 @@ BenchSetup settle_box(int n) {
   b.settled = sim.state();
   for (std::size_t i = 0; i < b.settled.size(); ++i) b.settled.vx[i] = b.settled.vy[i] = b.settled.omega[i] = 0.0;
   return b;
+}
+
+std::string pile_box_json(const BenchSetup& pile, double end) {
+  const double w = pile.width, h = pile.height, lo = -3.0;
+  // The walls take the disks' own dashpots: LAMMPS's damping cannot reach the restitution of 0.05.
+  nlohmann::json contact = table1_contact();
+  contact["particle_wall"] = contact["particle_particle"];
+  const nlohmann::json walls = {{{"name", "left"}, {"points", {{0.0, lo}, {0.0, h + 3.0}}}},
+                                {{"name", "floor"}, {"points", {{lo, 0.0}, {w + 3.0, 0.0}}}},
+                                {{"name", "gate"}, {"points", {{w, lo}, {w, h + 3.0}}}}};
+  const nlohmann::json j = {
+      {"name", "bench_pile"},
+      {"particles", {{"generator", log_normal_generator(static_cast<int>(pile.settled.size()), {0.0, 0.0}, {w, h})}}},
+      {"geometry", {{"walls", walls}}},
+      {"contact", contact},
+      {"domain", {{"min", {-1.0, -1.0}}, {"max", {w + 1.0, h + 1.0}}}},
+      {"time", {{"dt", kBenchDt}, {"end", end}, {"output_interval", end}}}};
+  return j.dump();
+}
+
+std::string bed_flow_json(int n, double seconds, double end) {
+  // The loose block (packing ~0.45, as the box's) 10 m deep; the front runs at most as fast as a frictionless
+  // slide, 1/2 g sin(30°) t², so the bed reaches that far ahead of it (and 5 m behind the block).
+  constexpr double kDepth = 10.0, kBedRadius = 0.25;
+  const double length = 1.9 * 0.39 * n / kDepth;
+  const double bed_end = length + 0.5 * 9.81 * std::sin(kSlope) * seconds * seconds + 10.0;
+  nlohmann::json bed = nlohmann::json::array();
+  for (double x = -5.0; x <= bed_end; x += 2.0 * kBedRadius) {
+    bed.push_back({{"position", {x, 0.0}}, {"radius", kBedRadius}, {"fixed", true}});
+  }
+  const nlohmann::json j = {
+      {"name", "bench_bed_flow"},
+      {"gravity", {9.81 * std::sin(kSlope), -9.81 * std::cos(kSlope)}},
+      {"particles", {{"list", bed}, {"generator", log_normal_generator(n, {0.0, kBedRadius}, {length, kDepth})}}},
+      {"contact", table1_contact()},
+      {"domain", {{"min", {-10.0, -5.0}}, {"max", {bed_end + 5.0, kDepth + 40.0}}}},
+      {"time", {{"dt", kBenchDt}, {"end", end}, {"output_interval", end}}}};
+  return j.dump();
 }
 
 }  // namespace debrisbox

@@ -1,5 +1,5 @@
-// The scenes `debrisbox bench` times, built as JSON text and loaded like any scene file, so that every bench
-// case times the same physics: the Table 1 law and log-normal disks
+// The scenes `debrisbox bench` times, built as JSON text and loaded like any scene file, so that the bench and
+// `bench --vs-lammps` (which exports them to LAMMPS) time the same physics: the Table 1 law and log-normal disks
 // (median radius 0.3 m, sigma 0.25, clipped to 0.15..0.6 m) throughout, Δt = 2.5·10⁻⁴ s.
 #pragma once
 
@@ -32,5 +32,14 @@ struct BenchSetup {
 };
 BenchSetup settle_box(int n);
 
+// The settled pile's box for timing, as three straight walls (left, floor, gate) that run past the scene's domain
+// (the box and 1 m around it), run until `end`: walls LAMMPS holds exactly, as planes (src/interop). Their law
+// is the disks' (dashpots, not the restitution of 0.05 that LAMMPS's damping cannot reach).
+std::string pile_box_json(const BenchSetup& pile, double end);
+
+// `n` disks released on a 30 degree slope (gravity tilted, the slope along +x) over a bed of fixed disks of
+// radius 0.25 m, long enough that the front stays on it for `seconds` of flow after the release: no wall
+// polylines at all, so that LAMMPS runs the scene exactly. Generated loose in a block 10 m deep.
+std::string bed_flow_json(int n, double seconds, double end);
 
 }  // namespace debrisbox

@@ -24,11 +24,11 @@ TEST(BenchVsLammps, TheDefaultOptionsRunTheFlowThenThreePiles) {
   EXPECT_EQ(plan[0].disks, 1000);
   EXPECT_EQ(plan[1].name, "pile");
   EXPECT_EQ(plan[3].disks, 100000);
-  EXPECT_EQ(plan[0].steps, 20000) << "2e7 particle-steps";
-  EXPECT_EQ(plan[2].steps, 2000);
-  EXPECT_EQ(plan[3].steps, 200);
+  EXPECT_EQ(plan[0].steps, 10000) << "1e7 particle-steps";
+  EXPECT_EQ(plan[2].steps, 1000);
+  EXPECT_EQ(plan[3].steps, 100);
   EXPECT_EQ(default_steps(1000000), 100) << "never fewer than 100 steps";
-  EXPECT_EQ(default_steps(3000), 6600) << "rounded down to hundreds";
+  EXPECT_EQ(default_steps(3000), 3300) << "rounded down to hundreds";
 }
 
 TEST(BenchVsLammps, StepsAndCasesGivenAreWhatRuns) {
