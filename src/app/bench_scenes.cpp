@@ -84,7 +84,7 @@ BenchSetup settle_box(int n) {
 
 std::string pile_box_json(const BenchSetup& pile, double end) {
   const double w = pile.width, h = pile.height, lo = -3.0;
-  // The walls take the disks' own dashpots: LAMMPS's damping cannot reach the restitution of 0.05.
+  // The walls take the disks' own dashpots: one law (constant eta_n, eta_s) for every contact in both programs.
   nlohmann::json contact = table1_contact();
   contact["particle_wall"] = contact["particle_particle"];
   const nlohmann::json walls = {{{"name", "left"}, {"points", {{0.0, lo}, {0.0, h + 3.0}}}},

@@ -34,7 +34,7 @@ BenchSetup settle_box(int n);
 
 // The settled pile's box for timing, as three straight walls (left, floor, gate) that run past the scene's domain
 // (the box and 1 m around it), run until `end`: walls LAMMPS holds exactly, as planes (src/interop). Their law
-// is the disks' (dashpots, not the restitution of 0.05 that LAMMPS's damping cannot reach).
+// is the disks' dashpots (not the bench's restitution of 0.05): one law for every contact in both programs.
 std::string pile_box_json(const BenchSetup& pile, double end);
 
 // `n` disks released on a 30 degree slope (gravity tilted, the slope along +x) over a bed of fixed disks of

@@ -10,7 +10,7 @@
 #include <fstream>
 
 #include "app/lammps_process.h"
-#include "support/temp_dir.h"
+#include "../support/temp_dir.h"
 
 namespace debrisbox {
 namespace {
