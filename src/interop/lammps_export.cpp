@@ -164,6 +164,42 @@ std::vector<std::string> law_differences(const Scene& scene) {
   return out;
 }
 
+// The deck's header: what the model is, how its numbers map, and every approximation.
+std::vector<std::string> deck_comments(const std::vector<std::string>& approximations) {
+  std::vector<std::string> c;
+  c.push_back("The same model as debrisbox's: linear spring kn, dashpot eta_n, Fn = max(kn d - eta_n vn, 0)");
+  c.push_back("(limit_damping), tangential spring ks and dashpot eta_s capped at mu Fn; disks of unit depth.");
+  c.push_back("damping tsuji's number is the e' whose Tsuji alpha(e') is debrisbox's 2 zeta(e) (negative for e "
+              "below 0.08: a parameter of LAMMPS's polynomial, not a restitution).");
+  c.push_back("Initial velocities are debrisbox's v(-dt/2) + g dt/2: LAMMPS's v(0) for the same leapfrog "
+              "positions (exact for a disk not touching at the start).");
+  c.push_back(std::string("Approximations (") + (approximations.empty() ? "none" : "each stated") + "):");
+  for (const std::string& a : approximations) c.push_back(" - " + a);
+  c.push_back("Not exported (outputs only): analyses, frames, wall probes, checkpoints, the watchdog.");
+  return c;
+}
+
+// One wall/gran/region fix per exact plane and group of mobile disks (one group per material when there are
+// materials, each with its pair's law against the wall's material).
+void add_plane_fixes(const Scene& scene, const LammpsTypes& types, const std::vector<LammpsPlane>& planes,
+                     LammpsDeckSpec& spec) {
+  for (const LammpsPlane& p : planes) {
+    if (types.rows == 1) {
+      spec.planes.push_back({p, "mobile", lammps_law_words(law_for(scene, 0, p.material, true))});
+      continue;
+    }
+    for (std::size_t m = 0; m < types.rows; ++m) {
+      const auto row = static_cast<MaterialRow>(m);
+      spec.planes.push_back({p, "mobile_" + std::to_string(m), lammps_law_words(law_for(scene, row, p.material, true))});
+    }
+  }
+  if (types.rows > 1) {
+    for (std::size_t m = 0; m < types.rows; ++m) {
+      spec.material_groups.push_back({"mobile_" + std::to_string(m), {types.mobile(static_cast<MaterialRow>(m))}});
+    }
+  }
+}
+
 }  // namespace
 
 LammpsDeck export_lammps(const Scene& scene, const ParticleState& start, const fs::path& dir) {
@@ -198,15 +234,7 @@ LammpsDeck export_lammps(const Scene& scene, const ParticleState& start, const f
   }
 
   spec.title = std::string("debrisbox ") + kVersion + " export of scene " + scene.name + " (" + scene.file + ")";
-  spec.comments.push_back("The same model as debrisbox's: linear spring kn, dashpot eta_n, Fn = max(kn d - eta_n vn, 0)");
-  spec.comments.push_back("(limit_damping), tangential spring ks and dashpot eta_s capped at mu Fn; disks of unit depth.");
-  spec.comments.push_back("damping tsuji's number is the e' whose Tsuji alpha(e') is debrisbox's 2 zeta(e) (negative for e "
-                          "below 0.08: a parameter of LAMMPS's polynomial, not a restitution).");
-  spec.comments.push_back("Initial velocities are debrisbox's v(-dt/2) + g dt/2: LAMMPS's v(0) for the same leapfrog "
-                          "positions (exact for a disk not touching at the start).");
-  spec.comments.push_back(std::string("Approximations (") + (deck.approximations.empty() ? "none" : "each stated") + "):");
-  for (const std::string& a : deck.approximations) spec.comments.push_back(" - " + a);
-  spec.comments.push_back("Not exported (outputs only): analyses, frames, wall probes, checkpoints, the watchdog.");
+  spec.comments = deck_comments(deck.approximations);
   spec.density = scene.density;
   spec.dt = scene.time.dt;
   spec.steps = static_cast<long long>(deck.steps);
@@ -215,21 +243,7 @@ LammpsDeck export_lammps(const Scene& scene, const ParticleState& start, const f
   spec.skin = 0.5 * min_mobile_radius(start);
   spec.gravity = scene.gravity;
   spec.frozen_types = deck.fixed_types;
-  for (const LammpsPlane& p : walls.planes) {
-    if (types.rows == 1) {
-      spec.planes.push_back({p, "mobile", lammps_law_words(law_for(scene, 0, p.material, true))});
-      continue;
-    }
-    for (std::size_t m = 0; m < types.rows; ++m) {
-      const auto row = static_cast<MaterialRow>(m);
-      spec.planes.push_back({p, "mobile_" + std::to_string(m), lammps_law_words(law_for(scene, row, p.material, true))});
-    }
-  }
-  if (types.rows > 1) {
-    for (std::size_t m = 0; m < types.rows; ++m) {
-      spec.material_groups.push_back({"mobile_" + std::to_string(m), {types.mobile(static_cast<MaterialRow>(m))}});
-    }
-  }
+  add_plane_fixes(scene, types, walls.planes, spec);
 
   std::error_code ec;
   fs::create_directories(dir, ec);
