@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "model/particle_state.h"
+#include "model/scene_domain.h"
 #include "model/scene_particles.h"
 #include "scene/load_scene.h"
 #include "scene/scene.h"
@@ -39,10 +40,5 @@ std::vector<std::string> chain_hashes(const std::vector<Scene>& chain);
 // load_chain and chain_hashes, then builds the root's particles, gives each scene its particles' materials (refusing
 // a declared material nothing carries) and checks every scene's time step. Throws SceneError.
 ScenePlan plan_scene(const std::string& file, const std::vector<Override>& overrides);
-
-// The scene's domain (particles whose centre leaves it are removed): /domain when given, else the box of the
-// walls and the root's initial particles, widened on every side by half its larger side (at least 10 m), so
-// that a particle leaving it has clearly left the scene. What a run uses, and what `check` estimates with.
-Domain scene_domain(const Scene& scene, const ParticleState& root);
 
 }  // namespace debrisbox

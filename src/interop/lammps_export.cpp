@@ -10,6 +10,7 @@
 #include "interop/lammps_law.h"
 #include "interop/lammps_walls.h"
 #include "io/atomic_file.h"
+#include "model/scene_domain.h"
 #include "scene/scene_error.h"
 #include "version.h"
 
@@ -65,25 +66,6 @@ Domain deck_box(const Domain& domain, const std::vector<LammpsAtom>& atoms) {
     b.max.y = std::max(b.max.y, a.position.y + a.radius);
   }
   return b;
-}
-
-// debrisbox's default domain (app/scene_plan.cpp, scene_domain): the box of the walls and the disks, widened
-// on every side by half its larger side, at least 10 m.
-Domain default_domain(const Scene& scene, const ParticleState& s) {
-  if (scene.domain) return *scene.domain;
-  double lx = std::numeric_limits<double>::infinity(), ly = lx, hx = -lx, hy = -lx;
-  const auto take = [&](double x, double y, double r) {
-    lx = std::min(lx, x - r);
-    ly = std::min(ly, y - r);
-    hx = std::max(hx, x + r);
-    hy = std::max(hy, y + r);
-  };
-  for (const Wall& w : scene.walls) {
-    for (const Vec2d& p : w.points) take(p.x, p.y, 0.0);
-  }
-  for (std::size_t i = 0; i < s.size(); ++i) take(s.x[i], s.y[i], s.radius[i]);
-  const double margin = std::max(10.0, 0.5 * std::max(hx - lx, hy - ly));
-  return Domain{{lx - margin, ly - margin}, {hx + margin, hy + margin}};
 }
 
 std::vector<LammpsAtom> scene_atoms(const Scene& scene, const ParticleState& s, const LammpsTypes& types) {
@@ -213,7 +195,7 @@ LammpsDeck export_lammps(const Scene& scene, const ParticleState& start, const f
   types.rows = 1 + scene.materials.size();
   LammpsDeckSpec spec;
   spec.types = types;
-  const Domain domain = options.domain ? *options.domain : default_domain(scene, start);
+  const Domain domain = options.domain ? *options.domain : scene_domain(scene, start);
   const LammpsWalls walls = lammps_walls(scene, start, domain);
   std::vector<LammpsAtom> atoms = scene_atoms(scene, start, types);
   for (const LammpsWallDisk& w : walls.disks) atoms.push_back({w.position, w.radius, {}, 0.0, types.wall(w.material)});

@@ -25,7 +25,7 @@ struct LammpsDeck {
 
 struct LammpsExportOptions {
   double time_origin = 0.0;  // s, the scene's clock at `start` (a chained scene's start.clock): steps = (end - it) / dt
-  // The domain the run uses (app/scene_plan.h, scene_domain: a chained scene's default is built from its root's
+  // The domain the run uses (model/scene_domain.h, scene_domain: a chained scene's default is built from its root's
   // particles); absent: the scene's, or that default built from `start`.
   std::optional<Domain> domain;
 };
