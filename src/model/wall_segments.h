@@ -2,6 +2,7 @@
 // let a contact at a shared vertex be counted once. Pure geometry, no Box2D.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -61,6 +62,18 @@ inline double depth_behind(const WallSegment& s, double px, double py) {
   if (side >= 0.0) return 0.0;
   const double along = (px - s.ax) * s.ux + (py - s.ay) * s.uy;
   return along > 0.0 && along < s.length ? -side : 0.0;
+}
+
+// The overlap of a disk (centre (px, py), radius r) with a segment, as measurements count it: false when the
+// segment does not own the closest point (the vertex rule); else r plus the centre's depth behind a solid
+// face, or r minus its distance to the closest point (> 0: touching).
+inline bool owned_overlap(const WallSegment& s, const std::vector<WallSegment>& all, double px, double py, double r,
+                          double& overlap) {
+  SegmentPoint cp;
+  if (!closest_point_owned(s, all, px, py, cp)) return false;
+  const double depth = depth_behind(s, px, py);
+  overlap = r + (depth > 0.0 ? depth : -std::hypot(cp.cx - px, cp.cy - py));
+  return true;
 }
 
 // Whether a disk's centre, moving in a straight line by (dx, dy) to (px, py) in the last step, crossed the

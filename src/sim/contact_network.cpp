@@ -40,12 +40,11 @@ void add_wall_contacts(const Simulation& sim, ContactNetwork& net) {
   const std::vector<WallSegment>& segs = sim.segments();
   for (const WallSlot& c : sim.detector().wall_pairs()) {
     const auto i = static_cast<std::size_t>(c.i);
-    const WallSegment& seg = segs[static_cast<std::size_t>(c.seg)];
-    SegmentPoint cp;
-    if (!closest_point_owned(seg, segs, s.x[i], s.y[i], cp)) continue;
-    const double depth = depth_behind(seg, s.x[i], s.y[i]);
-    const double overlap = s.radius[i] + (depth > 0.0 ? depth : -std::hypot(cp.cx - s.x[i], cp.cy - s.y[i]));
-    if (overlap > 0.0) ++net.touching[i];
+    double overlap = 0.0;
+    if (owned_overlap(segs[static_cast<std::size_t>(c.seg)], segs, s.x[i], s.y[i], s.radius[i], overlap) &&
+        overlap > 0.0) {
+      ++net.touching[i];
+    }
   }
 }
 

@@ -586,12 +586,9 @@ ContactMeasure Simulation::tally_contacts() const {
   }
   for (const WallSlot& c : detector_.wall_pairs()) {
     const auto i = static_cast<std::size_t>(c.i);
-    SegmentPoint cp;
-    if (!closest_point_owned(segments_[static_cast<std::size_t>(c.seg)], segments_, s.x[i], s.y[i], cp)) continue;
     const WallSegment& seg = segments_[static_cast<std::size_t>(c.seg)];
-    const double depth = depth_behind(seg, s.x[i], s.y[i]);
-    const double overlap = s.radius[i] + (depth > 0.0 ? depth : -std::hypot(cp.cx - s.x[i], cp.cy - s.y[i]));
-    if (!(overlap > 0.0)) continue;
+    double overlap = 0.0;
+    if (!owned_overlap(seg, segments_, s.x[i], s.y[i], s.radius[i], overlap) || !(overlap > 0.0)) continue;
     const ContactLaw& law = (kPairs ? terms_.wall_law(s.material[i], seg.material) : terms_.particle_wall).law;
     note(overlap, s.radius[i], law.kn, law.ks, c.contact.shear, c.i);
   }
