@@ -9,11 +9,19 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(DEBRISBOX_SANITIZE "Build with -fsanitize=address,undefined" OFF)
-option(DEBRISBOX_TESTS "Build the test suite" ON)
+option(DEBRISBOX_WERROR "Treat compiler warnings as errors (CI turns it on)" OFF)
+# The test suite is built when GoogleTest is installed (README, command 2); AUTO skips it quietly otherwise,
+# so that the program builds with the runtime packages alone (command 1). ON requires it, OFF never builds it.
+set(DEBRISBOX_TESTS AUTO CACHE STRING "Build the test suite: AUTO (when GoogleTest is found), ON or OFF")
+set_property(CACHE DEBRISBOX_TESTS PROPERTY STRINGS AUTO ON OFF)
+# The test families to build (each one executable, one CTest label; see below). CI's sanitizer stage builds
+# only the ones it runs.
+set(DEBRISBOX_TEST_FAMILIES "unit;physics;hard;scenes;paper;verify;demos;lammps" CACHE STRING
+    "The test families to build (a ;-list of tests/ folders)")
 
-# Every dependency comes from Debian 12 packages (see README), and each target links exactly what its code
+# Every dependency comes from Debian 12 packages (README), and each target links exactly what its code
 # includes. Eigen (header-only) is included by one file, src/common/least_squares.cpp, the least-squares
-# engine; its header does not expose Eigen, so only debrisbox_core links it, privately.
+# engine; its header does not expose Eigen, so only debrisbox_base links it, privately.
 find_package(box2d 2.4 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CLI11 2.1 REQUIRED)
@@ -24,7 +32,10 @@ find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)
 find_package(Threads REQUIRED)
 
-set(DEBRISBOX_WARNINGS -Wall -Wextra -Werror)
+set(DEBRISBOX_WARNINGS -Wall -Wextra)
+if(DEBRISBOX_WERROR)
+  list(APPEND DEBRISBOX_WARNINGS -Werror)
+endif()
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   # GCC 12 reports false -Wrestrict positives inside std::string concatenation at -O2 (GCC bug 105329).
   list(APPEND DEBRISBOX_WARNINGS -Wno-restrict)
@@ -36,49 +47,71 @@ endif()
 
 configure_file(src/version.h.in ${CMAKE_BINARY_DIR}/generated/version.h @ONLY)
 
-# The layers, each a library that links only the ones below it:
-#   debrisbox_files   crash-safe file writing (io/atomic_file), shared by the renderer and the core
-#   debrisbox_core    the simulation and what it needs: common, scene, model, world (Box2D), sim, io, analysis
-#   debrisbox_render  off-screen frames, PNG, the ffmpeg pipe (render/: OSMesa, libpng, FreeType)
-#   debrisbox_app     commands and the run: app/ and plots/, on the core and the renderer
-#   debrisbox         main.cpp: CLI11 fills the options, one call runs the command
-add_library(debrisbox_files STATIC src/io/atomic_file.cpp)
-target_include_directories(debrisbox_files PUBLIC src)
-target_compile_options(debrisbox_files PRIVATE ${DEBRISBOX_WARNINGS})
+# The layers, each a library that links only the ones below it (docs/design.md draws them; the test
+# Layers.IncludesRunDownward, tests/tools/check_layers.py, refuses an include that runs back up):
+#   debrisbox_base    src/common, src/io (and io/states), src/process: small shared things, files, child processes
+#   debrisbox_render  render/: off-screen frames (OSMesa), PNG (libpng), text (FreeType), the ffmpeg pipe
+#   debrisbox_plots   src/plots: the paper's figures of a finished run, by gnuplot
+#   debrisbox_core    src/scene, model, world (Box2D), sim, analysis, observers (and observers/lessons), interop
+#   debrisbox_app     src/app/*: one folder per command, on the core, the renderer and the plots
+#   debrisbox         src/main.cpp: CLI11 fills the options, one call runs the command
+# Each library takes every .cpp under its folders (recursive globs), so that a new file needs no edit here.
+function(debrisbox_sources out)
+  set(sources)
+  foreach(dir ${ARGN})
+    file(GLOB_RECURSE found CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${dir}/*.cpp)
+    list(APPEND sources ${found})
+  endforeach()
+  set(${out} ${sources} PARENT_SCOPE)
+endfunction()
 
-set(DEBRISBOX_CORE_DIRS common scene model world sim io analysis lesson interop)
-set(DEBRISBOX_CORE_SOURCES)
-foreach(dir ${DEBRISBOX_CORE_DIRS})
-  file(GLOB sources CONFIGURE_DEPENDS src/${dir}/*.cpp)
-  list(APPEND DEBRISBOX_CORE_SOURCES ${sources})
-endforeach()
-list(REMOVE_ITEM DEBRISBOX_CORE_SOURCES ${CMAKE_SOURCE_DIR}/src/io/atomic_file.cpp)
-add_library(debrisbox_core STATIC ${DEBRISBOX_CORE_SOURCES})
-target_include_directories(debrisbox_core PUBLIC src ${CMAKE_BINARY_DIR}/generated)
-target_compile_options(debrisbox_core PRIVATE ${DEBRISBOX_WARNINGS})
-target_link_libraries(debrisbox_core PUBLIC debrisbox_files box2d::box2d nlohmann_json::nlohmann_json)
-target_link_libraries(debrisbox_core PRIVATE Eigen3::Eigen)
+debrisbox_sources(DEBRISBOX_BASE_SOURCES src/common src/io src/process)
+add_library(debrisbox_base STATIC ${DEBRISBOX_BASE_SOURCES})
+target_include_directories(debrisbox_base PUBLIC src ${CMAKE_BINARY_DIR}/generated)
+target_compile_options(debrisbox_base PRIVATE ${DEBRISBOX_WARNINGS})
+target_link_libraries(debrisbox_base PRIVATE Eigen3::Eigen)
 
-file(GLOB DEBRISBOX_RENDER_SOURCES CONFIGURE_DEPENDS render/*.cpp)
+debrisbox_sources(DEBRISBOX_RENDER_SOURCES render)
 add_library(debrisbox_render STATIC ${DEBRISBOX_RENDER_SOURCES})
-# `render` for "frame_worker.h"; the source root too, for "render/frame_worker.h" from src/.
-target_include_directories(debrisbox_render PUBLIC render src ${CMAKE_SOURCE_DIR})
+# The source root, for "render/frame_worker.h".
+target_include_directories(debrisbox_render PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_options(debrisbox_render PRIVATE ${DEBRISBOX_WARNINGS})
-target_link_libraries(debrisbox_render PUBLIC debrisbox_files PkgConfig::OSMESA PNG::PNG Freetype::Freetype
+target_link_libraries(debrisbox_render PUBLIC debrisbox_base PkgConfig::OSMESA PNG::PNG Freetype::Freetype
                       Threads::Threads)
 
-file(GLOB DEBRISBOX_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp src/plots/*.cpp src/verify/*.cpp)
+debrisbox_sources(DEBRISBOX_PLOTS_SOURCES src/plots)
+add_library(debrisbox_plots STATIC ${DEBRISBOX_PLOTS_SOURCES})
+target_compile_options(debrisbox_plots PRIVATE ${DEBRISBOX_WARNINGS})
+target_link_libraries(debrisbox_plots PUBLIC debrisbox_base nlohmann_json::nlohmann_json Threads::Threads)
+
+debrisbox_sources(DEBRISBOX_CORE_SOURCES src/scene src/model src/world src/sim src/analysis src/observers src/interop)
+add_library(debrisbox_core STATIC ${DEBRISBOX_CORE_SOURCES})
+target_compile_options(debrisbox_core PRIVATE ${DEBRISBOX_WARNINGS})
+target_link_libraries(debrisbox_core PUBLIC debrisbox_base box2d::box2d nlohmann_json::nlohmann_json)
+
+debrisbox_sources(DEBRISBOX_APP_SOURCES src/app)
 add_library(debrisbox_app STATIC ${DEBRISBOX_APP_SOURCES})
 target_compile_options(debrisbox_app PRIVATE ${DEBRISBOX_WARNINGS})
-target_link_libraries(debrisbox_app PUBLIC debrisbox_core debrisbox_render)
+target_link_libraries(debrisbox_app PUBLIC debrisbox_core debrisbox_render debrisbox_plots)
 
 add_executable(debrisbox src/main.cpp)
 target_compile_options(debrisbox PRIVATE ${DEBRISBOX_WARNINGS})
 target_link_libraries(debrisbox PRIVATE debrisbox_app CLI11::CLI11)
 
-if(DEBRISBOX_TESTS)
-  enable_testing()
+if(DEBRISBOX_TESTS STREQUAL "AUTO")
+  find_package(GTest QUIET)
+  if(GTest_FOUND)
+    set(DEBRISBOX_BUILD_TESTS ON)
+  else()
+    message(STATUS "GoogleTest not found: the tests are not built (README, command 2 installs what they need)")
+  endif()
+elseif(DEBRISBOX_TESTS)
   find_package(GTest REQUIRED)
+  set(DEBRISBOX_BUILD_TESTS ON)
+endif()
+
+if(DEBRISBOX_BUILD_TESTS)
+  enable_testing()
   include(GoogleTest)
   # One executable per test family, so that CTest labels can select them, each linking what it tests:
   #   unit    - pure functions and modules, seconds (every layer: debrisbox_app)
@@ -97,11 +130,13 @@ if(DEBRISBOX_TESTS)
   set(DEBRISBOX_TEST_LINK_verify debrisbox_app)
   set(DEBRISBOX_TEST_LINK_demos debrisbox_core)
   set(DEBRISBOX_TEST_LINK_lammps debrisbox_core)
-  foreach(family unit physics hard scenes paper verify demos lammps)
+  foreach(family ${DEBRISBOX_TEST_FAMILIES})
     file(GLOB_RECURSE sources CONFIGURE_DEPENDS tests/${family}/*.cpp)
     if(sources)
       add_executable(${family}_tests ${sources})
       target_compile_options(${family}_tests PRIVATE ${DEBRISBOX_WARNINGS})
+      # Test helpers by their path from tests/: "unit/support/temp_dir.h", "scenes/cli_fixture.h".
+      target_include_directories(${family}_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
       target_link_libraries(${family}_tests PRIVATE ${DEBRISBOX_TEST_LINK_${family}} GTest::gtest_main)
       target_compile_definitions(${family}_tests PRIVATE
         DEBRISBOX_EXE="$<TARGET_FILE:debrisbox>"
@@ -116,6 +151,13 @@ if(DEBRISBOX_TESTS)
       endif()
     endif()
   endforeach()
+  # Checks of the tree itself (Python 3, README command 2): the includes run down the layers.
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_FOUND AND "unit" IN_LIST DEBRISBOX_TEST_FAMILIES)
+    add_test(NAME Layers.IncludesRunDownward
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/tools/check_layers.py ${CMAKE_SOURCE_DIR})
+    set_tests_properties(Layers.IncludesRunDownward PROPERTIES LABELS unit)
+  endif()
 endif()
 
 include(cmake/fuzz.cmake)

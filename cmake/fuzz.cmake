@@ -34,31 +34,14 @@ string(APPEND CMAKE_CXX_FLAGS
        " -fno-omit-frame-pointer -g -D_GLIBCXX_ASSERTIONS")
 string(APPEND CMAKE_EXE_LINKER_FLAGS " -fsanitize=address,undefined")
 
-# The code the harnesses exercise, on its own: the readers and what they link against (the checkpoint
-# decoder's file pulls in the simulation's history accessors). The program's other parts (app, analysis,
-# plots, renderer) are not needed, so a fuzzing build does not depend on them compiling (or on OSMesa).
-# A new source directory that these files come to depend on shows up as an undefined symbol at link time:
-# add it here.
-file(GLOB DEBRISBOX_FUZZ_SOURCES CONFIGURE_DEPENDS
-     ${CMAKE_SOURCE_DIR}/src/common/*.cpp ${CMAKE_SOURCE_DIR}/src/io/*.cpp ${CMAKE_SOURCE_DIR}/src/scene/*.cpp
-     ${CMAKE_SOURCE_DIR}/src/model/*.cpp ${CMAKE_SOURCE_DIR}/src/sim/*.cpp ${CMAKE_SOURCE_DIR}/src/world/*.cpp)
-list(REMOVE_ITEM DEBRISBOX_FUZZ_SOURCES ${CMAKE_SOURCE_DIR}/src/io/atomic_file.cpp)  # debrisbox_files has it
-list(APPEND DEBRISBOX_FUZZ_SOURCES ${CMAKE_SOURCE_DIR}/src/app/snapshot_archive.cpp)
-add_library(debrisbox_fuzz_readers STATIC ${DEBRISBOX_FUZZ_SOURCES})
-# The source root too, for "render/snapshot.h" (a plain struct header; no renderer code is linked).
-target_include_directories(debrisbox_fuzz_readers PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}
-                           ${CMAKE_BINARY_DIR}/generated)
-target_compile_options(debrisbox_fuzz_readers PRIVATE ${DEBRISBOX_WARNINGS})
-target_link_libraries(debrisbox_fuzz_readers PUBLIC debrisbox_files box2d::box2d
-                      nlohmann_json::nlohmann_json)
-# common/least_squares.cpp, globbed in with common/, includes Eigen (header-only).
-target_link_libraries(debrisbox_fuzz_readers PRIVATE Eigen3::Eigen)
-
+# The harnesses link the core (debrisbox_core and debrisbox_base): the readers and the engine they feed. The
+# renderer, the plots and the commands are not needed, so a fuzzing build compiles none of them (nor needs
+# their libraries to link).
 add_custom_target(fuzz)
 foreach(harness fuzz_scene_loader fuzz_checkpoint fuzz_snapshots fuzz_state_files)
   add_executable(${harness} ${CMAKE_SOURCE_DIR}/tests/fuzz/${harness}.cpp)
   target_compile_options(${harness} PRIVATE ${DEBRISBOX_WARNINGS} -fsanitize=fuzzer)
   target_link_options(${harness} PRIVATE -fsanitize=fuzzer)
-  target_link_libraries(${harness} PRIVATE debrisbox_fuzz_readers)
+  target_link_libraries(${harness} PRIVATE debrisbox_core)
   add_dependencies(fuzz ${harness})
 endforeach()

@@ -1,4 +1,4 @@
-#include "frame_renderer.h"
+#include "render/frame_renderer.h"
 
 #define GL_GLEXT_PROTOTYPES 1  // OSMesa exports the whole GL API: no loader needed
 #include <GL/osmesa.h>
@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "common/format.h"
-#include "mesh.h"
-#include "palette.h"
-#include "text.h"
+#include "render/mesh.h"
+#include "render/palette.h"
+#include "render/text.h"
 
 #if defined(__SANITIZE_ADDRESS__)
 // LeakSanitizer (the -DDEBRISBOX_SANITIZE=ON build): Mesa's OSMesa never frees a few hundred bytes of

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "radius_classes.h"
-#include "snapshot.h"
-#include "view.h"
+#include "io/states/frame_snapshot.h"
+#include "render/radius_classes.h"
+#include "render/view.h"
 
 namespace debrisbox {
 

@@ -1,4 +1,4 @@
-#include "frame_worker.h"
+#include "render/frame_worker.h"
 
 #include <pthread.h>
 #include <sched.h>
@@ -12,8 +12,8 @@
 #include <stdexcept>
 
 #include "io/atomic_file.h"
-#include "png_writer.h"
-#include "video_encoder.h"
+#include "render/png_writer.h"
+#include "render/video_encoder.h"
 
 namespace debrisbox {
 namespace {

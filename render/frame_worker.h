@@ -17,9 +17,9 @@
 #include <string>
 #include <thread>
 
-#include "frame_renderer.h"
-#include "snapshot.h"
-#include "view.h"
+#include "io/states/frame_snapshot.h"
+#include "render/frame_renderer.h"
+#include "render/view.h"
 
 namespace debrisbox {
 

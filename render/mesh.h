@@ -15,7 +15,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "palette.h"
+#include "render/palette.h"
 
 namespace debrisbox {
 

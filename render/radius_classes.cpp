@@ -1,4 +1,4 @@
-#include "radius_classes.h"
+#include "render/radius_classes.h"
 
 #include "common/format.h"
 

@@ -1,4 +1,4 @@
-// How a disk's radius maps to the colour class the renderer draws (snapshot.h's radius_class), and the
+// How a disk's radius maps to the colour class the renderer draws (io/states/frame_snapshot.h's radius_class), and the
 // legend label of each class. The defaults are the paper's drag classes (r < 0.5 m, 0.5-0.75 m, > 0.75 m)
 // plus the boulders, so the frames read like the paper's figures.
 #pragma once

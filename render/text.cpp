@@ -1,4 +1,4 @@
-#include "text.h"
+#include "render/text.h"
 
 #include <ft2build.h>
 #include FT_FREETYPE_H

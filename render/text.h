@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "palette.h"
+#include "render/palette.h"
 
 // FreeType's handles, so that this header does not pull in <ft2build.h>.
 struct FT_LibraryRec_;

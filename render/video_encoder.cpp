@@ -1,4 +1,4 @@
-#include "video_encoder.h"
+#include "render/video_encoder.h"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -18,7 +18,7 @@
 extern char** environ;
 
 #include "common/format.h"
-#include "yuv420.h"
+#include "render/yuv420.h"
 
 namespace debrisbox {
 namespace {
@@ -131,7 +131,7 @@ VideoEncoder::VideoEncoder(std::filesystem::path output, int width, int height, 
   if (!dir.empty()) std::filesystem::create_directories(dir, ec);
   if (ec) throw std::runtime_error("video " + output_.string() + ": cannot create the directory: " + ec.message());
   // Hidden temporary names with this process's id, like every other temporary file of debrisbox, so that a
-  // later run into the folder recognises what a killed one left (app/output_folder.h).
+  // later run into the folder recognises what a killed one left (app/run/output_folder.h).
   const std::string pid = std::to_string(::getpid());
   temp_ = dir / ("." + output_.filename().string() + ".tmp." + pid);
   log_ = dir / ("." + output_.filename().string() + ".log.tmp." + pid);

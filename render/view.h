@@ -3,7 +3,7 @@
 // want it); world y points up, so larger y means smaller row. The mapping is isotropic (square pixels).
 #pragma once
 
-#include "snapshot.h"
+#include "io/states/frame_snapshot.h"
 
 namespace debrisbox {
 

@@ -1,4 +1,4 @@
-#include "yuv420.h"
+#include "render/yuv420.h"
 
 #include <array>
 #include <cstddef>

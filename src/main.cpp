@@ -4,18 +4,18 @@
 
 #include <iostream>
 
-#include "app/bench.h"
-#include "app/chain_overrides.h"
-#include "app/check_scene.h"
-#include "app/compare_runs.h"
-#include "app/export_command.h"
-#include "app/export_lammps_command.h"
-#include "app/render_run.h"
-#include "app/run_report.h"
-#include "app/run_scene.h"
-#include "app/sweep_command.h"
-#include "app/verify_command.h"
-#include "scene/scene_error.h"
+#include "app/bench/bench.h"
+#include "app/chain/chain_overrides.h"
+#include "app/check/check_scene.h"
+#include "app/export/export_command.h"
+#include "app/export/export_lammps_command.h"
+#include "app/render/render_run.h"
+#include "app/report/compare_runs.h"
+#include "app/report/run_report.h"
+#include "app/run/run_scene.h"
+#include "app/sweep/sweep_command.h"
+#include "app/verify/verify_command.h"
+#include "common/scene_error.h"
 #include "version.h"
 
 using namespace debrisbox;

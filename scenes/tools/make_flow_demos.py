@@ -69,7 +69,7 @@ dump("dry_or_wet", {
 
 # 7: hitting a wall: dry_or_wet's heap on a plain 30-degree slope against a world-vertical 30 m wall 50 m down
 # it (slope frame: the world's up is (-sin 30, cos 30)); the design estimate's section is 15 m upstream of the
-# wall's base, 10 m each way (analysis/wall_load_estimate.h), i.e. 25-45 m: downstream of the heap's start.
+# wall's base, 10 m each way (observers/wall_load_estimate.h), i.e. 25-45 m: downstream of the heap's start.
 W, HW = 50.0, 30.0
 dump("hitting_a_wall", {
   "name": "hitting_a_wall",

@@ -1,5 +1,5 @@
 // The dense core of a flow section: the bulk depth, velocity and solid fraction that a hydrodynamic load
-// formula (F = alpha rho v^2 h, analysis/wall_load_estimate.h) needs.
+// formula (F = alpha rho v^2 h, observers/wall_load_estimate.h) needs.
 //
 // The top of the highest particle is no flow depth: grains thrown out of the flow set it (16-34 m at a
 // solid fraction of 0.004-0.02 in the section upstream of the dam, before), and rho = rho_s c + rho_w (1 - c)
@@ -20,7 +20,7 @@
 
 #include <vector>
 
-#include "analysis/bed_geometry.h"
+#include "model/bed_geometry.h"
 #include "model/particle_state.h"
 
 namespace debrisbox {

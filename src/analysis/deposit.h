@@ -19,7 +19,7 @@
 #include <optional>
 #include <vector>
 
-#include "analysis/bed_geometry.h"
+#include "model/bed_geometry.h"
 #include "model/particle_state.h"
 #include "scene/scene.h"
 

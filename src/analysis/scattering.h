@@ -16,7 +16,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "analysis/bed_geometry.h"
+#include "model/bed_geometry.h"
 #include "model/particle_state.h"
 #include "scene/scene.h"
 

@@ -27,8 +27,8 @@
 
 #include <vector>
 
-#include "analysis/bed_geometry.h"
 #include "analysis/takahashi_fit.h"
+#include "model/bed_geometry.h"
 #include "model/particle_state.h"
 #include "scene/scene.h"
 

@@ -5,8 +5,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "common/neighbour_grid.h"
 #include "analysis/scattering.h"  // median_mobile_radius
+#include "common/neighbour_grid.h"
 
 namespace debrisbox {
 

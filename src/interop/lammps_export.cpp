@@ -5,13 +5,13 @@
 #include <limits>
 
 #include "common/format.h"
+#include "common/scene_error.h"
 #include "interop/lammps_data.h"
 #include "interop/lammps_deck.h"
 #include "interop/lammps_law.h"
 #include "interop/lammps_walls.h"
 #include "io/atomic_file.h"
 #include "model/scene_domain.h"
-#include "scene/scene_error.h"
 #include "version.h"
 
 namespace debrisbox {

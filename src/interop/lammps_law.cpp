@@ -3,8 +3,8 @@
 #include <cmath>
 
 #include "common/format.h"
+#include "common/scene_error.h"
 #include "model/contact_law.h"
-#include "scene/scene_error.h"
 
 namespace debrisbox {
 

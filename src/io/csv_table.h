@@ -39,7 +39,7 @@ CsvTable read_csv_table(const std::filesystem::path& path);
 std::vector<std::string> read_csv_columns(const std::filesystem::path& path);
 
 // One CSV line split at its commas outside double quotes; a quoted cell is unquoted, a doubled quote in it is
-// one quote (RFC 4180, as app/sweep_table.h's csv_cell writes them). A trailing comma ends with an empty cell;
+// one quote (RFC 4180, as app/sweep/sweep_table.h's csv_cell writes them). A trailing comma ends with an empty cell;
 // an empty line has no cells.
 std::vector<std::string> split_csv_line(const std::string& line);
 

@@ -1,5 +1,5 @@
 // VTK XML PolyData (.vtp) and its time collection (.pvd), the formats ParaView opens as a time series.
-// Plain data in, text out: nothing here knows the simulation or JSON (app/vtk_output.h fills them).
+// Plain data in, text out: nothing here knows the simulation or JSON (app/run/vtk_output.h fills them).
 //
 // ASCII with every double as the shortest text that reads back as it (std::to_chars), so that a value read
 // back is bit for bit the one written; integers as Int64. Each file opens with an XML comment naming what produced it and carries its simulated time as the

@@ -9,7 +9,7 @@
 #include <random>
 
 #include "common/format.h"
-#include "scene/scene_error.h"
+#include "common/scene_error.h"
 
 namespace debrisbox {
 namespace {

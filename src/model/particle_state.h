@@ -21,7 +21,7 @@ struct ParticleState {
   std::vector<std::uint8_t> alive; // 0: removed (left the domain)
   // Its material's row in the material table of the scene being run (scene.h: MaterialRow; 0: none). Like the
   // radius it never changes, but it is not in checkpoints: a chain's particles carry the materials its root
-  // gave them, which ScenePlan translates into each scene's rows (app/scene_plan.h).
+  // gave them, which ScenePlan translates into each scene's rows (app/chain/scene_plan.h).
   std::vector<std::uint8_t> material;
 
   std::size_t size() const { return x.size(); }

@@ -1,4 +1,4 @@
-// What the figures read from a run folder (plots/run_figures.h, plots/comparison_figures.h): its scene
+// What the figures read from a run folder (plots/run_figures.cpp, plots/comparison_figures.cpp): its scene
 // name, its summary.json, its CSVs, and the head's regression lines.
 #pragma once
 

@@ -60,7 +60,7 @@ void replace_all(std::string& s, const std::string& from, const std::string& to)
 
 // The files of one drawing, in the plots folder. Every temporary name is `.NAME.tmp.PID`, as everywhere
 // in debrisbox, so that what a killed run leaves is recognised and cleared by the next run into the
-// folder (app/output_folder.h).
+// folder (app/run/output_folder.h).
 struct GnuplotFiles {
   fs::path dir, script, png;
   std::string temp_png, temp_script, log;  // names in dir

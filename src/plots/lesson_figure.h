@@ -1,4 +1,4 @@
-// The figure of a demo's lesson (lesson/lesson_measure.h): lesson.csv's first column as x, every other as a
+// The figure of a demo's lesson (observers/lesson_measure.h): lesson.csv's first column as x, every other as a
 // curve, labelled as the measure's "measured.plot" block in summary.json says ({"x": label, "y": label,
 // "curves": [one label per curve]}; absent: the column names). Part of plot_run (plots/plot_figures.h).
 #pragma once

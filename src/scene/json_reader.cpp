@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "scene/scene_error.h"
+#include "common/scene_error.h"
 
 namespace debrisbox {
 

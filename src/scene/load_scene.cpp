@@ -15,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/scene_error.h"
 #include "scene/input_limits.h"
 #include "scene/json_reader.h"
 #include "scene/list_overlap.h"
@@ -22,7 +23,6 @@
 #include "scene/read_lesson.h"
 #include "scene/read_particle_file.h"
 #include "scene/scene_json.h"
-#include "scene/scene_error.h"
 
 namespace debrisbox {
 

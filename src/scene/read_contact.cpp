@@ -4,7 +4,7 @@
 #include <map>
 #include <utility>
 
-#include "scene/scene_error.h"
+#include "common/scene_error.h"
 
 namespace debrisbox {
 

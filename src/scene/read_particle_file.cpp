@@ -5,12 +5,12 @@
 #include <stdexcept>
 
 #include "common/format.h"
+#include "common/scene_error.h"
 #include "io/atomic_file.h"
 #include "io/content_hash.h"
-#include "io/lammps_dump.h"
-#include "io/state_csv.h"
+#include "io/states/lammps_dump.h"
+#include "io/states/state_csv.h"
 #include "scene/input_limits.h"
-#include "scene/scene_error.h"
 
 namespace debrisbox {
 

@@ -1,5 +1,5 @@
-// Scene `particles.from_file`: the disks of a state file, a debrisbox state CSV (io/state_csv.h, what
-// `debrisbox export csv` writes) or one snapshot of a LAMMPS dump (io/lammps_dump.h), appended to the listed
+// Scene `particles.from_file`: the disks of a state file, a debrisbox state CSV (io/states/state_csv.h, what
+// `debrisbox export csv` writes) or one snapshot of a LAMMPS dump (io/states/lammps_dump.h), appended to the listed
 // disks so that everything the list obeys (the overlaps policy, the particle limit, the ids) holds for them
 // too. docs/scene-format.md, "particles.from_file".
 #pragma once

@@ -192,14 +192,14 @@ struct AnalysisSettings {
 };
 
 // A teaching demo's lesson (docs/demos/): what the demo asks and expects, in words for its page and report, and
-// the measure that computes the number it is about (src/lesson/). Absent: not a demo. It changes no result, so
+// the measure that computes the number it is about (src/observers/lessons/). Absent: not a demo. It changes no result, so
 // it is not part of the scene's hash.
 struct LessonSettings {
   std::string page;         // the lesson page, relative to the source tree (docs/demos/<name>.md)
   std::string question;
   std::string expected;     // the expected result in words, with its number
   std::string source;       // where that number comes from: a closed form or a published scaling
-  std::string measure;      // a measure of src/lesson/lesson_measures.h (checked when the run is planned)
+  std::string measure;      // a measure of src/observers/lesson_measures.h (checked when the run is planned)
   nlohmann::json parameters = nlohmann::json::object();  // the measure's own settings, read by the measure
 };
 
@@ -232,7 +232,7 @@ struct FrameSettings {
   bool video = true;            // <scene>.mp4 next to the frames
 };
 
-// `output.vtk`: VTK XML PolyData files of the run for ParaView (app/vtk_output.h).
+// `output.vtk`: VTK XML PolyData files of the run for ParaView (app/run/vtk_output.h).
 struct VtkSettings {
   double interval = 0.0;   // s of simulated time between files (the loader puts time.output_interval when absent)
   bool contacts = false;   // also the contact network (touching pairs as lines with their normal force)

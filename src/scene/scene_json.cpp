@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "common/scene_error.h"
 #include "scene/json_reader.h"
-#include "scene/scene_error.h"
 
 namespace debrisbox {
 

@@ -16,7 +16,7 @@ struct Override {
   std::string pointer;  // e.g. "/contact/particle_particle/mu"
   std::string value;    // e.g. "0.3"
   // The scene of a chain it sets, by name ("compaction" in `--set compaction:/particles/generator/seed=7`);
-  // empty for the scene asked for. Only the plan routes by it (app/chain_overrides.h): load_scene applies
+  // empty for the scene asked for. Only the plan routes by it (app/chain/chain_overrides.h): load_scene applies
   // every override it is given.
   std::string scene = {};
 };

@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "io/states/contact_history.h"
 #include "model/particle_state.h"
 #include "model/wall_segments.h"
 #include "sim/energy_ledger.h"
@@ -16,15 +17,6 @@
 
 namespace debrisbox {
 
-// History of one touching contact, as stored in checkpoints.
-struct PairHistory {
-  std::int32_t i, j;
-  double shear;
-};
-struct WallHistory {
-  std::int32_t i, seg;
-  double shear;
-};
 
 // What the contacts look like now (computed on demand from the exact geometry, not in the step).
 struct ContactMeasure {

@@ -1,6 +1,6 @@
 // Runs a demo scene of scenes/demos/ as a teacher would (the debrisbox program, in a scratch folder, without
 // frames: the lesson's number does not depend on them) and hands back its summary.json, whose "lesson" block
-// holds the measured number (lesson/lesson_measure.h).
+// holds the measured number (observers/lesson_measure.h).
 #pragma once
 
 #include <gtest/gtest.h>
@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "../scenes/cli_fixture.h"
+#include "scenes/cli_fixture.h"
 
 namespace debrisbox::testing {
 

@@ -1,4 +1,4 @@
-// libFuzzer harness: the checkpoint decoder, decode_checkpoint(bytes, source) (io/checkpoint.h).
+// libFuzzer harness: the checkpoint decoder, decode_checkpoint(bytes, source) (io/states/checkpoint.h).
 //
 // Expected failure: std::runtime_error (the decoder names the source and what is wrong). Anything else
 // escaping (std::length_error, std::bad_alloc, ...), a crash, a hang or a sanitizer report is a bug.
@@ -16,7 +16,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "io/checkpoint.h"
+#include "io/states/checkpoint.h"
+#include "sim/checkpoint_state.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string bytes(reinterpret_cast<const char*>(data), size);

@@ -22,8 +22,8 @@
 #include <string_view>
 #include <vector>
 
+#include "common/scene_error.h"
 #include "scene/load_scene.h"
-#include "scene/scene_error.h"
 
 namespace {
 

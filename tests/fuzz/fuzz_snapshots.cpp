@@ -1,4 +1,4 @@
-// libFuzzer harness: the snapshots.bin reader (SnapshotArchiveReader, app/snapshot_archive.h).
+// libFuzzer harness: the snapshots.bin reader (SnapshotArchiveReader, io/states/snapshot_archive.h).
 //
 // The reader maps a file, so each input is written to one file in /dev/shm (memory, no disk; the system's
 // temporary directory if there is no /dev/shm), one per process (its pid in the name, so that -jobs/-fork
@@ -19,7 +19,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "app/snapshot_archive.h"
+#include "io/states/snapshot_archive.h"
 
 namespace {
 

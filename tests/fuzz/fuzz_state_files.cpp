@@ -1,5 +1,5 @@
 // libFuzzer harness: the two state-file readers of a scene's `particles.from_file`, parse_state_csv
-// (io/state_csv.h) and parse_lammps_dump (io/lammps_dump.h). The first byte chooses the reader (even: CSV,
+// (io/states/state_csv.h) and parse_lammps_dump (io/states/lammps_dump.h). The first byte chooses the reader (even: CSV,
 // odd: LAMMPS dump, with atom types 1 and 3 fixed); the rest is the file's text.
 //
 // Expected failure: SceneError (a std::runtime_error naming the file, the line and the column). Anything else
@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "io/lammps_dump.h"
-#include "io/state_csv.h"
+#include "io/states/lammps_dump.h"
+#include "io/states/state_csv.h"
 
 namespace {
 

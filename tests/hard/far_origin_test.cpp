@@ -31,8 +31,8 @@
 #include <vector>
 
 #include "common/line_fit.h"
-#include "../physics/physics_fixture.h"
-#include "scene/scene_error.h"
+#include "common/scene_error.h"
+#include "physics/physics_fixture.h"
 
 namespace debrisbox {
 namespace {

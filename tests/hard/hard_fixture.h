@@ -1,6 +1,6 @@
 // What the hard-case tests share: the total mechanical energy the watchdog judges, scene text for listed disks,
 // a settled state written back as a list at rest, and the run loop's looks (overlaps watched every step;
-// departures, removal and the watchdog at its cadence), for tests that link the core only (src/app/run_loop.cpp is
+// departures, removal and the watchdog at its cadence), for tests that link the core only (src/app/run/run_loop.cpp is
 // not linked here).
 #pragma once
 
@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "../physics/physics_fixture.h"
+#include "physics/physics_fixture.h"
 #include "sim/departures.h"
 #include "sim/watchdog.h"
 
@@ -63,7 +63,7 @@ inline double max_speed(const ParticleState& s) {
   return v;
 }
 
-// The run loop's looks at a simulation (src/app/run_loop.cpp, RunLoop and RunLoop::check), for the core-only tests:
+// The run loop's looks at a simulation (src/app/run/run_loop.cpp, RunLoop and RunLoop::check), for the core-only tests:
 // overlaps above the watchdog's limit watched by every step (Simulation::watch_overlaps); a look every
 // `check_every` steps, or at once after a step that reported an event (Simulation::event); a look is the departures
 // first (a trip for an implausible one) unless the step reported an event, then the removal of the particles

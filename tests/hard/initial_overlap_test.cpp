@@ -22,8 +22,8 @@
 #include <cstdio>
 #include <string>
 
+#include "common/scene_error.h"
 #include "hard_fixture.h"
-#include "scene/scene_error.h"
 
 namespace debrisbox {
 namespace {

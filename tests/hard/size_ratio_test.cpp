@@ -5,7 +5,7 @@
 // limit 0.8), with the stiffest mode of the scene (the small disk between two Kn springs, omega = sqrt(2 Kn / m)
 // = 957 rad/s) next to the slowest (the column on it, ~14 rad/s).
 // What could go wrong: a step chosen for the large disks (their own limit is 20 times longer) blows the small one
-// up; the program's limit uses m_min, the smallest mobile disk (src/app/scene_plan.cpp), so dt here is exactly
+// up; the program's limit uses m_min, the smallest mobile disk (src/app/chain/scene_plan.cpp), so dt here is exactly
 // the allowed 0.2 dt_c of the small disk. The column starts at 90 % of its static overlaps ("overlaps": "accept"):
 // started apart, the step load overshoots to 0.82 of the small radius and the default watchdog limit stops it.
 // Asserted, after 20 s (65 000 steps) of settling under contact damping alone (restitution 0.05):

@@ -1,6 +1,6 @@
 // Hard case 1: the time step at the refusal limit. The program refuses (exit 2, SceneError at /time/dt) a scene
 // whose dt exceeds 0.2 x the critical step dt_c = 2 sqrt(m_min / K_max) (sqrt(1 + zeta^2) - zeta)
-// (src/app/scene_plan.cpp, check_step, with src/sim/model_terms.cpp, step_limit). The refusal above the limit
+// (src/app/chain/scene_plan.cpp, check_step, with src/sim/model_terms.cpp, step_limit). The refusal above the limit
 // exists (tests/scenes: Cli.TooLargeStepIsRefusedWithBothNumbers); what was not checked is the limit itself: that
 // the number is the closed form for the scene's lightest disk, that dt exactly at it is accepted and the next
 // double above it refused, and that a scene run at exactly that dt is stable.
@@ -23,8 +23,8 @@
 #include <cstdio>
 #include <string>
 
-#include "../scenes/cli_fixture.h"
 #include "hard_fixture.h"
+#include "scenes/cli_fixture.h"
 
 namespace debrisbox {
 namespace {

@@ -9,8 +9,8 @@
 #include <cmath>
 #include <string>
 
-#include "../physics/physics_fixture.h"
 #include "model/contact_law.h"
+#include "physics/physics_fixture.h"
 
 namespace debrisbox {
 namespace {

@@ -13,8 +13,8 @@
 #include <cmath>
 #include <string>
 
-#include "../physics/physics_fixture.h"
 #include "model/wall_segments.h"
+#include "physics/physics_fixture.h"
 #include "sim/watchdog.h"
 
 namespace debrisbox {

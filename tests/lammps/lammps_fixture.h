@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "../scenes/cli_fixture.h"
 #include "io/csv_table.h"
-#include "io/lammps_dump.h"
-#include "io/state_disk.h"
+#include "io/states/lammps_dump.h"
+#include "io/states/state_disk.h"
+#include "scenes/cli_fixture.h"
 
 namespace debrisbox::testing {
 

@@ -12,8 +12,9 @@
 #include <utility>
 #include <vector>
 
-#include "io/checkpoint.h"
+#include "io/states/checkpoint.h"
 #include "physics_fixture.h"
+#include "sim/checkpoint_state.h"
 
 namespace debrisbox {
 namespace {

@@ -1,4 +1,4 @@
-// `debrisbox check` warns about the hazards it can see before running (src/app/check_scene.cpp;
+// `debrisbox check` warns about the hazards it can see before running (src/app/check/check_scene.cpp;
 // docs/scene-format.md "What check warns about"): drag too stiff for the step, a wall too soft to stop the
 // plausible impact, a size ratio above 10, initial overlaps and the energy their springs hold. Each scene below
 // is built so that the number behind one warning can be computed by hand; it is tried on both sides of the

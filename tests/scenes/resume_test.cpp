@@ -17,7 +17,7 @@
 
 #include "cli_fixture.h"
 #include "io/binary_stream.h"
-#include "io/checkpoint.h"
+#include "io/states/checkpoint.h"
 
 namespace debrisbox {
 namespace {

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "cli_fixture.h"
-#include "io/checkpoint.h"
+#include "io/states/checkpoint.h"
 #include "model/scene_particles.h"
 #include "scene/load_scene.h"
 

@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "cli_fixture.h"
-#include "io/checkpoint.h"
+#include "io/states/checkpoint.h"
 #include "model/wall_segments.h"
 #include "scene/load_scene.h"
 

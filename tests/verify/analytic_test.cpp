@@ -1,4 +1,4 @@
-// The analytic part of `debrisbox verify` (src/verify/analytic_cases.h): each quantity against its closed form
+// The analytic part of `debrisbox verify` (src/app/verify/analytic/analytic_cases.h): each quantity against its closed form
 // at Δt/Δt_c = 0.01, its observed order of convergence over 0.01 .. 0.2, and the files of the report.
 //
 // Where the bounds come from. The step is leapfrog, second order for position-dependent forces, but the
@@ -21,12 +21,12 @@
 #include <string>
 #include <vector>
 
-#include "../unit/support/temp_dir.h"
+#include "app/verify/analytic/analytic_cases.h"
+#include "app/verify/analytic/analytic_report.h"
 #include "common/format.h"
 #include "io/atomic_file.h"
 #include "model/contact_law.h"
-#include "verify/analytic_cases.h"
-#include "verify/analytic_report.h"
+#include "unit/support/temp_dir.h"
 #include "version.h"
 
 namespace debrisbox {

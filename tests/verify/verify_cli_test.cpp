@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "../scenes/cli_fixture.h"
 #include "io/csv_table.h"
+#include "scenes/cli_fixture.h"
 
 namespace debrisbox {
 namespace {

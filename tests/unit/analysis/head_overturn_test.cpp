@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "analysis/head_overturn_series.h"
+#include "observers/head_overturn_series.h"
 #include "synthetic_states.h"
 
 namespace debrisbox {

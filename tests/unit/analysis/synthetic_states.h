@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "analysis/bed_geometry.h"
 #include "common/vec2.h"
+#include "model/bed_geometry.h"
 #include "model/particle_state.h"
 
 namespace debrisbox::analysis_fixtures {

@@ -12,7 +12,7 @@
 
 #include "analysis/scattering.h"
 #include "analysis/velocity_roughness.h"
-#include "../analysis/synthetic_states.h"
+#include "unit/analysis/synthetic_states.h"
 
 namespace debrisbox {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
+#include "common/scene_error.h"
 #include "model/contact_law.h"
-#include "scene/scene_error.h"
 
 namespace debrisbox {
 namespace {

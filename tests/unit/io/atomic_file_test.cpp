@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
-#include "../support/temp_dir.h"
+#include "unit/support/temp_dir.h"
 
 namespace debrisbox {
 namespace {

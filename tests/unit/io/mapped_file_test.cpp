@@ -9,7 +9,7 @@
 #include <string>
 
 #include "io/atomic_file.h"
-#include "../support/temp_dir.h"
+#include "unit/support/temp_dir.h"
 
 namespace debrisbox {
 namespace {

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "../support/temp_dir.h"
 #include "io/atomic_file.h"
 #include "io/content_hash.h"
+#include "unit/support/temp_dir.h"
 
 namespace debrisbox {
 namespace {

@@ -1,5 +1,5 @@
-// The readers of particles.from_file: the state CSV (src/io/state_csv.h) and one snapshot of a LAMMPS dump
-// custom (src/io/lammps_dump.h). Good files, and every error with the file, its line and its column.
+// The readers of particles.from_file: the state CSV (src/io/states/state_csv.h) and one snapshot of a LAMMPS dump
+// custom (src/io/states/lammps_dump.h). Good files, and every error with the file, its line and its column.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "io/lammps_dump.h"
-#include "io/state_csv.h"
-#include "scene/scene_error.h"
+#include "common/scene_error.h"
+#include "io/states/lammps_dump.h"
+#include "io/states/state_csv.h"
 
 namespace debrisbox {
 namespace {

@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "scene/scene_error.h"
+#include "common/scene_error.h"
 
 namespace debrisbox {
 namespace {

@@ -7,8 +7,8 @@
 
 #include "common/line_fit.h"
 #include "io/csv_table.h"
-#include "plots/figure_inputs.h"
 #include "plot_test_support.h"
+#include "plots/figure_inputs.h"
 
 namespace debrisbox {
 namespace {

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "plots/gnuplot.h"
 #include "plot_test_support.h"
+#include "plots/gnuplot.h"
 
 namespace debrisbox {
 namespace {

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "plots/plot_figures.h"
 #include "plot_test_support.h"
+#include "plots/plot_figures.h"
 
 namespace debrisbox {
 namespace {

@@ -7,10 +7,10 @@
 #include <tuple>
 #include <vector>
 
-#include "frame_renderer.h"
-#include "palette.h"
-#include "snapshot.h"
-#include "view.h"
+#include "io/states/frame_snapshot.h"
+#include "render/frame_renderer.h"
+#include "render/palette.h"
+#include "render/view.h"
 #include "render_fixtures.h"
 
 namespace debrisbox::render_test {

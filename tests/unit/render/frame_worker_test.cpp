@@ -6,8 +6,8 @@
 #include <string>
 #include <utility>
 
-#include "frame_worker.h"
-#include "png_writer.h"
+#include "render/frame_worker.h"
+#include "render/png_writer.h"
 #include "render_fixtures.h"
 
 namespace debrisbox::render_test {

@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "mesh.h"
-#include "palette.h"
+#include "render/mesh.h"
+#include "render/palette.h"
 
 namespace debrisbox {
 namespace {

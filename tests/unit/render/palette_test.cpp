@@ -1,7 +1,7 @@
 // The renderer's colours (render/palette.h): boulders stand out, viridis runs dark to light.
 #include <gtest/gtest.h>
 
-#include "palette.h"
+#include "render/palette.h"
 #include "render_fixtures.h"
 
 namespace debrisbox::render_test {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "png_writer.h"
+#include "render/png_writer.h"
 #include "render_fixtures.h"
 
 namespace debrisbox::render_test {

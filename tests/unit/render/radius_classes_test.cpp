@@ -1,7 +1,7 @@
 // Radius classes and their legend labels (render/radius_classes.h).
 #include <gtest/gtest.h>
 
-#include "radius_classes.h"
+#include "render/radius_classes.h"
 #include "render_fixtures.h"
 
 namespace debrisbox::render_test {

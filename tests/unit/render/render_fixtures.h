@@ -14,11 +14,11 @@
 #include <string>
 #include <vector>
 
-#include "palette.h"
-#include "snapshot.h"
-#include "video_encoder.h"
-#include "view.h"
-#include "../support/temp_dir.h"
+#include "io/states/frame_snapshot.h"
+#include "render/palette.h"
+#include "render/video_encoder.h"
+#include "render/view.h"
+#include "unit/support/temp_dir.h"
 
 namespace debrisbox::render_test {
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "palette.h"
-#include "text.h"
+#include "render/palette.h"
+#include "render/text.h"
 #include "render_fixtures.h"
 
 namespace debrisbox::render_test {

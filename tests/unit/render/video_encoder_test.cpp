@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "frame_renderer.h"
-#include "video_encoder.h"
+#include "render/frame_renderer.h"
+#include "render/video_encoder.h"
 #include "render_fixtures.h"
 
 namespace debrisbox::render_test {

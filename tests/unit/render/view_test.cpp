@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "snapshot.h"
-#include "view.h"
+#include "io/states/frame_snapshot.h"
+#include "render/view.h"
 #include "render_fixtures.h"
 
 namespace debrisbox::render_test {

@@ -6,7 +6,7 @@
 #include <tuple>
 #include <vector>
 
-#include "yuv420.h"
+#include "render/yuv420.h"
 #include "render_fixtures.h"
 
 namespace debrisbox::render_test {

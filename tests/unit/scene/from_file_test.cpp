@@ -7,9 +7,9 @@
 #include <fstream>
 #include <string>
 
+#include "common/scene_error.h"
 #include "scene/load_scene.h"
-#include "scene/scene_error.h"
-#include "../support/temp_dir.h"
+#include "unit/support/temp_dir.h"
 
 namespace debrisbox {
 namespace {

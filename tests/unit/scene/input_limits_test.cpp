@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "common/scene_error.h"
 #include "scene/load_scene.h"
-#include "scene/scene_error.h"
 
 namespace debrisbox {
 namespace {

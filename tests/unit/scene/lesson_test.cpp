@@ -1,12 +1,12 @@
-// A demo scene's lesson block (scene/read_lesson.h, lesson/lesson_measures.h): read as given, left out of the
+// A demo scene's lesson block (scene/read_lesson.h, observers/lesson_measures.h): read as given, left out of the
 // scene's hash, and refused at its JSON path when a word is missing, the measure unknown or its parameters wrong.
 #include <gtest/gtest.h>
 
 #include <string>
 
-#include "lesson/lesson_measures.h"
+#include "common/scene_error.h"
+#include "observers/lesson_measures.h"
 #include "scene/load_scene.h"
-#include "scene/scene_error.h"
 
 namespace debrisbox {
 namespace {

@@ -13,9 +13,9 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include "common/scene_error.h"
 #include "scene/json_reader.h"
 #include "scene/load_scene.h"
-#include "scene/scene_error.h"
 
 namespace debrisbox {
 namespace {

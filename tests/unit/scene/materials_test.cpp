@@ -7,8 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/scene_error.h"
 #include "scene/load_scene.h"
-#include "scene/scene_error.h"
 
 namespace debrisbox {
 namespace {

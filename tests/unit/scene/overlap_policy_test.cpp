@@ -19,10 +19,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/scene_plan.h"
+#include "app/chain/scene_plan.h"
+#include "common/scene_error.h"
 #include "scene/list_overlap.h"
 #include "scene/load_scene.h"
-#include "scene/scene_error.h"
 
 namespace debrisbox {
 namespace {

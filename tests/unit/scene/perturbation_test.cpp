@@ -9,12 +9,12 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "app/scene_plan.h"
+#include "app/chain/scene_plan.h"
+#include "common/scene_error.h"
 #include "model/perturbation.h"
 #include "model/scene_particles.h"
 #include "scene/load_scene.h"
-#include "scene/scene_error.h"
-#include "../support/temp_dir.h"
+#include "unit/support/temp_dir.h"
 
 namespace debrisbox {
 namespace {

@@ -10,7 +10,7 @@
 #include <limits>
 #include <string>
 
-#include "app/scene_plan.h"
+#include "app/chain/scene_plan.h"
 #include "model/contact_law.h"
 #include "scene/load_scene.h"
 #include "sim/simulation.h"

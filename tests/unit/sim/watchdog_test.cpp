@@ -10,7 +10,7 @@
 #include <memory>
 #include <string>
 
-#include "app/scene_plan.h"
+#include "app/chain/scene_plan.h"
 #include "common/format.h"
 #include "scene/load_scene.h"
 #include "sim/simulation.h"

@@ -1,0 +1,165 @@
+#include "app/verify/analytic/analytic_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <ostream>
+#include <stdexcept>
+
+#include "app/sweep/sweep_table.h"
+#include "common/format.h"
+#include "io/atomic_file.h"
+#include "version.h"
+
+namespace debrisbox {
+
+namespace {
+
+using gnuplot::number;
+using gnuplot::quote;
+
+std::string csv_number(double v) { return std::isfinite(v) ? format_double(v, "%.9g") : std::string("nan"); }
+
+std::string provenance(const std::string& what) {
+  return "# debrisbox " + std::string(kVersion) + ", debrisbox verify: " + what + "\n";
+}
+
+// The distinct quantities, in the order they first appear.
+std::vector<std::string> quantities(const std::vector<AnalyticResult>& results) {
+  std::vector<std::string> out;
+  for (const AnalyticResult& r : results) {
+    if (std::find(out.begin(), out.end(), r.quantity) == out.end()) out.push_back(r.quantity);
+  }
+  return out;
+}
+
+std::string padded(const std::string& s, std::size_t width) {
+  return s.size() >= width ? s : s + std::string(width - s.size(), ' ');
+}
+
+}  // namespace
+
+std::string analytic_csv(const std::vector<AnalyticResult>& results) {
+  std::string s = provenance("the analytic cases against their closed forms, across dt/dt_c");
+  s += "# case: the scene; quantity: what is measured; closed_form: the formula of `expected` (its text); "
+       "dt_ratio: dt / dt_c, dt_c the scene's critical step 2 sqrt(m_min/K_max)(sqrt(1 + zeta^2) - zeta); dt_s: the "
+       "step, s\n";
+  s += "# expected: the closed form's value; measured: the simulation's (SI units of the quantity); error: "
+       "|measured - expected| / |expected|; wall_time_s: wall time of the case's run (shared by its quantities)\n";
+  s += "case,quantity,closed_form,dt_ratio,dt_s,expected,measured,error,wall_time_s\n";
+  for (const AnalyticResult& r : results) {
+    s += csv_cell(r.case_name) + "," + csv_cell(r.quantity) + "," + csv_cell(r.closed_form) + "," + csv_number(r.dt_ratio) +
+         "," + csv_number(r.dt) + "," + csv_number(r.expected) + "," + csv_number(r.measured) + "," + csv_number(r.error) +
+         "," + csv_number(r.wall_s) + "\n";
+  }
+  return s;
+}
+
+std::string analytic_order_csv(const std::vector<ObservedOrder>& orders) {
+  std::string s = provenance("observed order of convergence of each analytic quantity");
+  s += "# observed_order: least-squares slope of log(error) against log(dt) over the points with error >= " +
+       format_double(kRoundingLevel, "%g") + " (below it the error is rounding, not dt); expected_order: 1 for what "
+       "the dashpots, Coulomb slip and drag shape (they use v(t - dt/2)), 0 where every force is constant and the "
+       "step is exact at any dt (no order exists)\n";
+  s += "# note: what the errors do across the ratios when the expected order alone does not say it\n";
+  s += "quantity,expected_order,observed_order,points_used,points_at_rounding_level,note\n";
+  for (const ObservedOrder& o : orders) {
+    s += csv_cell(o.quantity) + "," + std::to_string(o.expected_order) + "," +
+         (std::isfinite(o.order) ? format_double(o.order, "%.4f") : std::string()) + "," + std::to_string(o.points) + "," +
+         std::to_string(o.rounding) + "," + csv_cell(o.note) + "\n";
+  }
+  return s;
+}
+
+std::string analytic_error_plot(const std::vector<AnalyticResult>& results) {
+  std::string blocks, plot;
+  double x0 = INFINITY, x1 = -INFINITY;
+  for (const AnalyticResult& r : results) {
+    x0 = std::min(x0, r.dt_ratio);
+    x1 = std::max(x1, r.dt_ratio);
+  }
+  if (!std::isfinite(x0)) x0 = x1 = 0.01;
+  double log_sum = 0.0;
+  int anchors = 0, lines = 0;
+  for (const std::string& q : quantities(results)) {
+    std::string data;
+    int order = 0;
+    for (const AnalyticResult& r : results) {
+      if (r.quantity != q) continue;
+      order = r.expected_order;
+      if (!(r.error > 0.0) || !std::isfinite(r.error)) continue;  // a log axis has no place for 0
+      data += number(r.dt_ratio) + "," + number(r.error) + "\n";
+      if (order > 0 && r.dt_ratio == x0) {
+        log_sum += std::log(r.error);
+        ++anchors;
+      }
+    }
+    if (data.empty()) continue;
+    const std::string n = std::to_string(++lines);
+    blocks += "$q" + n + " << EOD\n# dt/dt_c, error\n" + data + "EOD\n";
+    const std::string title = q + (order == 0 ? " (exact at any dt)" : "");
+    plot += std::string(lines > 1 ? ", \\\n     " : "") + "$q" + n + " using 1:2 with linespoints lc " +
+            std::to_string((lines - 1) % 8 + 1) + " pt " + std::to_string((lines - 1) / 8 * 2 + 5) + " lw 1.5 title " +
+            quote(title);
+  }
+  // The reference slopes pass through the geometric mean of the converging quantities' errors at the finest step.
+  const double y0 = anchors > 0 ? std::exp(log_sum / anchors) : 1e-3;
+  std::string b = blocks;
+  b += "set logscale xy\nset format y '%.0e'\nset xlabel 'dt / dt_c'\nset ylabel 'relative error'\n";
+  b += "set title 'Analytic cases: error against the closed form'\n";
+  b += "set key outside right top Left reverse font ',8'\n";
+  b += "set xrange [" + number(x0 / 1.15) + ":" + number(x1 * 1.15) + "]\n";
+  b += "x0 = " + number(x0) + "\ny0 = " + number(y0) + "\n";
+  b += "plot " + (plot.empty() ? std::string() : plot + ", \\\n     ") +
+       "y0 * (x / x0) with lines lc rgb 'black' dt 2 lw 2 title 'slope 1', \\\n"
+       "     y0 * (x / x0)**2 with lines lc rgb 'gray40' dt 4 lw 2 title 'slope 2', \\\n"
+       "     " + number(kRoundingLevel) + " with lines lc rgb 'gray70' dt 3 lw 2 title " +
+       quote("rounding level (" + format_double(kRoundingLevel, "%g") + "): below it, no order is fitted") + "\n";
+  return b;
+}
+
+AnalyticFiles write_analytic_report(const std::filesystem::path& dir, const std::vector<AnalyticResult>& results,
+                                    std::ostream& warnings) {
+  AnalyticFiles files;
+  files.csv = dir / "analytic.csv";
+  files.order_csv = dir / "analytic_order.csv";
+  write_file_atomically(files.csv, analytic_csv(results));
+  write_file_atomically(files.order_csv, analytic_order_csv(observed_orders(results)));
+  try {
+    files.plot = render_gnuplot((dir / "plots").string(), "analytic_error", analytic_error_plot(results), 1400, 800).png;
+  } catch (const std::exception& e) {
+    warnings << "warning: no analytic plot: " << e.what() << "\n";
+  }
+  return files;
+}
+
+std::string analytic_table(const std::vector<AnalyticResult>& results) {
+  std::size_t width = 8;
+  for (const AnalyticResult& r : results) width = std::max(width, r.quantity.size());
+  std::string s = padded("quantity", width) + "  dt/dt_c      expected      measured     error   wall s\n";
+  char line[256];
+  for (const AnalyticResult& r : results) {
+    std::snprintf(line, sizeof line, "  %7.3g  %12.6g  %12.6g  %8.2e  %7.3f\n", r.dt_ratio, r.expected, r.measured, r.error,
+                  r.wall_s);
+    s += padded(r.quantity, width) + line;
+  }
+  return s;
+}
+
+std::string order_table(const std::vector<ObservedOrder>& orders) {
+  std::size_t width = 8;
+  for (const ObservedOrder& o : orders) width = std::max(width, o.quantity.size());
+  std::string s = padded("quantity", width) + "  expected  observed  points used\n";
+  char line[128];
+  for (const ObservedOrder& o : orders) {
+    const std::string observed = std::isfinite(o.order) ? format_double(o.order, "%.2f") : std::string("-");
+    std::snprintf(line, sizeof line, "  %8s  %8s  %d of %d", o.expected_order ? std::to_string(o.expected_order).c_str() : "none",
+                  observed.c_str(), static_cast<int>(o.points), static_cast<int>(o.points + o.rounding));
+    s += padded(o.quantity, width) + line + (o.rounding ? " (" + std::to_string(o.rounding) + " at rounding level)" : "") + "\n";
+    // The notes of converging quantities (the others all say that every force is constant).
+    if (o.expected_order > 0 && !o.note.empty()) s += "    " + o.note + "\n";
+  }
+  return s;
+}
+
+}  // namespace debrisbox
