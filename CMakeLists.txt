@@ -151,12 +151,15 @@ if(DEBRISBOX_BUILD_TESTS)
       endif()
     endif()
   endforeach()
-  # Checks of the tree itself (Python 3, README command 2): the includes run down the layers.
+  # Checks of the tree itself (Python 3, README command 2): the includes run down the layers, and every
+  # relative link and image of the documentation leads to a file that exists.
   find_package(Python3 COMPONENTS Interpreter)
   if(Python3_FOUND AND "unit" IN_LIST DEBRISBOX_TEST_FAMILIES)
     add_test(NAME Layers.IncludesRunDownward
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/tools/check_layers.py ${CMAKE_SOURCE_DIR})
-    set_tests_properties(Layers.IncludesRunDownward PROPERTIES LABELS unit)
+    add_test(NAME Docs.EveryRelativeLinkResolves
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/tools/check_links.py ${CMAKE_SOURCE_DIR})
+    set_tests_properties(Layers.IncludesRunDownward Docs.EveryRelativeLinkResolves PROPERTIES LABELS unit)
   endif()
 endif()
 
