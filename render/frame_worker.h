@@ -45,7 +45,7 @@ class FrameWorker {
     // When the process may use two CPUs or more: bind the creating thread (the simulation) to the CPU it
     // runs on, and the worker, with the threads and processes it starts, to the others, until finish() or
     // destruction restores the creator's CPUs. Unbound, the scheduler moved the simulation onto the
-    // renderer's CPU whenever the worker woke it (README, "Rendering cost").
+    // renderer's CPU whenever the worker woke it (docs/performance.md, "Rendering cost").
     bool bind_threads = true;
     // Called on the worker thread with each snapshot once its PNG is written, before the video gets it (e.g.
     // to archive it); an exception from it fails the worker like a rendering error.

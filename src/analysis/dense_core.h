@@ -9,7 +9,7 @@
 // 0.78 (square) to 0.91 (hexagonal), a sheared dense flow ~0.6-0.8, and the saltating cloud above a flow
 // well under 0.1; the threshold, 0.25 unless the scene sets analysis.wall_dense_fraction, lies between,
 // low enough that the agitated flows of debrisbox's scenes (0.3-0.5 near the bed on arrival at the dam)
-// have a core at all. It is a definition, and the estimate depends on it (README, "Full-size results").
+// have a core at all. It is a definition, and the estimate depends on it (docs/paper.md).
 //
 // Slices are one median particle diameter thick (of the section's particles): a slice holds about one
 // layer of grains, so its fraction is the packing's, not one grain's (thinner slices would swing with

@@ -2,7 +2,7 @@
 // No Box2D, no JSON: the same law serves particle-particle and particle-wall contacts;
 // only the geometry that produces (overlap, vn, vs) differs.
 //
-// Sign conventions (docs/design.md, "The model"): n points from particle i to its partner j, t = (-n.y, n.x).
+// Sign conventions (docs/model.md): n points from particle i to its partner j, t = (-n.y, n.x).
 // vn, vs are the velocity of j's contact point relative to i's along n and t (vn < 0: approaching).
 // The returned fn is the repulsive normal force (>= 0, pushes j along +n and i along -n);
 // fs is the tangential force on j along +t (i gets -fs along t). Both particles receive the torque
@@ -121,7 +121,7 @@ inline double water_drag(double half_cd_a_rho, double v) { return -half_cd_a_rho
 // the relative velocity by f dt inverse_mass. The explicit term k v|v| overshoots once k |v| dt inverse_mass
 // exceeds 1 (it reverses v, and beyond 2 it amplifies it: a stiff drag blows up); the cap then takes the
 // force that stops v in that step, the stiff limit of the drag's own decay. Below the cap it is the explicit
-// term exactly, so wherever the explicit term does not overshoot, nothing changes (docs/design.md).
+// term exactly, so wherever the explicit term does not overshoot, nothing changes (docs/model.md).
 inline double water_drag_limited(double half_cd_a_rho, double v, double inverse_mass, double dt) {
   const double f = water_drag(half_cd_a_rho, v);
   if (half_cd_a_rho * std::abs(v) * dt * inverse_mass <= 1.0) return f;

@@ -218,7 +218,7 @@ struct WatchdogSettings {
 struct FrameSettings {
   enum class View { domain, front, window };
   double fps = 20.0;            // frames per simulated second
-  int width = 854, height = 480;   // pixels (even, for the video's yuv420p); cost: README, "Rendering cost"
+  int width = 854, height = 480;   // pixels (even, for the video's yuv420p); cost: docs/performance.md
   bool colour_by_speed = false; // else by radius class (boulders stand out)
   bool velocity_vectors = false;
   bool force_vectors = false;   // wall-element forces of recording walls
@@ -268,7 +268,7 @@ struct Scene {
   std::optional<StopCondition> stop;
   std::optional<AnalysisSettings> analysis;
   std::optional<LessonSettings> lesson;
-  std::optional<Domain> domain;   // absent: bounding box of walls and particles, widened (see README)
+  std::optional<Domain> domain;   // absent: bounding box of walls and particles, widened (docs/model.md, "The domain")
   WatchdogSettings watchdog;
   OutputSettings output;
   // The effective scene (file + overrides + defaults) as canonical JSON text: what summary.json embeds.

@@ -1,5 +1,5 @@
 // The energy ledger of a run: where the energy went, term by term, so that what it does not explain (the
-// residual) measures the integration error of this very run, without a reference run (docs/design.md §3c).
+// residual) measures the integration error of this very run, without a reference run (docs/verification.md).
 //
 // Balance, in J per metre of depth, from the start of the run (a fresh run; a resumed one carries its ledger
 // in the checkpoint):

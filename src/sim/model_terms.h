@@ -63,7 +63,7 @@ struct ModelTerms {
   double half_drag_factor(double r) const;
 };
 
-// The explicit-integration stability limit and the refusal rule (docs/design.md, "The time step").
+// The explicit-integration stability limit and the refusal rule (docs/model.md, "The time step").
 struct StepLimit {
   double critical = 0.0;        // s, 2 sqrt(m_min / K_max) lowered for damping
   double safe_fraction = 0.0;   // dt must not exceed safe_fraction * critical

@@ -45,7 +45,7 @@ Simulation::Simulation(ModelTerms terms, std::vector<WallSegment> segments, Part
 namespace {
 
 // The coefficients a contact gets when it begins, fixed for its lifetime: dashpots from a restitution need
-// the effective mass of the pair; drag uses the smaller disk's radius and CD (docs/design.md, the model).
+// the effective mass of the pair; drag uses the smaller disk's radius and CD (docs/model.md).
 ContactState begun_contact(const InteractionLaw& l, double m_eff, double half_drag) {
   ContactState c;
   if (l.from_restitution) {

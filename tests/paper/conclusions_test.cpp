@@ -38,7 +38,7 @@ class PaperScenes : public ::testing::Test {
       results_[name] = run_cli(*dir_, "'" + testing::source_path(std::string("scenes/") + name + ".json") + "' -o " +
                                           name + " --cache cache" + render);
     }
-    // The calibrated variants (scenes/calibrated/, README "Calibration"), into calibrated/<name>: the
+    // The calibrated variants (scenes/calibrated/, docs/paper.md), into calibrated/<name>: the
     // conclusions are checked on both sets.
     for (const char* name : {"dry_avalanche", "debris_flow", "wall_impact", "deposition"}) {
       results_[std::string(kCalibrated) + name] =
@@ -167,7 +167,7 @@ TEST_F(PaperScenes, Conclusion3DebrisFlowIsSlowerAndScattersLess) {
 
 // Conclusion (4): the debris flow's velocity field is smoother. Measure: the rms deviation of each
 // particle's velocity from the mean of its neighbours (within 3 (r + median r)), averaged over the
-// output times while the flow moves. (Relative to the mean speed the two are alike; see README.)
+// output times while the flow moves. (Relative to the mean speed the two are alike; see docs/paper.md.)
 TEST_F(PaperScenes, Conclusion4DebrisFlowVelocityFieldIsSmoother) {
   for (const std::string& p : kSets) {
     const double dry = summary(p + "dry_avalanche")["analysis"]["velocity_deviation_rms_mean_m_per_s"];
@@ -189,7 +189,7 @@ TEST_F(PaperScenes, Conclusion4DebrisFlowVelocityFieldIsSmoother) {
 // The runs do NOT show the caterpillar, so this test asserts that the measures are computed and
 // consistent, not the conclusion. Chosen before the runs were looked at: a forward mean rotation (> 0),
 // and laid - lifted above 2 sqrt(laid + lifted), twice the spread that a head which only mixes its grains
-// (each event +1 or -1 with even odds) would give. What the runs give (README, "The paper's conclusions as
+// (each event +1 or -1 with even odds) would give. What the runs give (docs/paper.md, "The paper's conclusions as
 // checks"; the same over five seeds): the mean rotation is about 0 and slightly backward on every run
 // (-0.02 debris flow, -0.05 deposition); the debris flow lifts more than it lays down (C = -0.18, C_through
 // = -0.46: grains landing at the front and thrown up again); the deposition lays down more (C = +0.23,

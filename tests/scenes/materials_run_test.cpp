@@ -106,7 +106,7 @@ TEST(MaterialsRun, AResumedRunWithPairLawsWritesTheSameFiles) {
   const std::set<std::string> files = files_of(dir / "ref");
   EXPECT_EQ(files, files_of(dir / "second"));
   for (const std::string& f : files) {
-    if (f == "summary.json") continue;  // its process block differs (README, "What a resume guarantees")
+    if (f == "summary.json") continue;  // its process block differs (docs/usage.md, "What a resume guarantees")
     EXPECT_TRUE(slurp(dir / "ref" / f) == slurp(dir / "second" / f)) << f << " differs";
   }
 }

@@ -24,7 +24,7 @@ namespace debrisbox {
 
 namespace {
 
-// The development machine's measured throughput for a dense granular flow (README, benchmark), used
+// The development machine's measured throughput for a dense granular flow (docs/performance.md), used
 // only to turn the cost into a rough wall-time estimate.
 constexpr double kNominalParticleStepsPerSecond = 5e6;
 
