@@ -53,8 +53,9 @@ configure_file(src/version.h.in ${CMAKE_BINARY_DIR}/generated/version.h @ONLY)
 #   debrisbox_render  render/: off-screen frames (OSMesa), PNG (libpng), text (FreeType), the ffmpeg pipe
 #   debrisbox_plots   src/plots: the paper's figures of a finished run, by gnuplot
 #   debrisbox_core    src/scene, model, world (Box2D), sim, analysis, observers (and observers/lessons), interop
-#   debrisbox_app     src/app/*: one folder per command, on the core, the renderer and the plots
-#   debrisbox         src/main.cpp: CLI11 fills the options, one call runs the command
+#   debrisbox_app     src/app/*: one folder per command, on the core, the renderer and the plots, and the
+#                     command table (src/app/command_line.h, CLI11) that declares and runs them
+#   debrisbox         src/main.cpp: declares the table, parses, runs the command
 # Each library takes every .cpp under its folders (recursive globs), so that a new file needs no edit here.
 function(debrisbox_sources out)
   set(sources)
@@ -92,7 +93,7 @@ target_link_libraries(debrisbox_core PUBLIC debrisbox_base box2d::box2d nlohmann
 debrisbox_sources(DEBRISBOX_APP_SOURCES src/app)
 add_library(debrisbox_app STATIC ${DEBRISBOX_APP_SOURCES})
 target_compile_options(debrisbox_app PRIVATE ${DEBRISBOX_WARNINGS})
-target_link_libraries(debrisbox_app PUBLIC debrisbox_core debrisbox_render debrisbox_plots)
+target_link_libraries(debrisbox_app PUBLIC debrisbox_core debrisbox_render debrisbox_plots CLI11::CLI11)
 
 add_executable(debrisbox src/main.cpp)
 target_compile_options(debrisbox PRIVATE ${DEBRISBOX_WARNINGS})

@@ -41,6 +41,9 @@ APP = {
     "verify": ["chain", "run", "sweep"],
     "check": ["chain", "run", "verify"],
 }
+# The files of src/app/ itself: the command table (app/command_line.h) declares every command's options and calls
+# its function, so it may include the libraries and every command; a command includes only app/exit_status.h of them.
+APP_TOP = "app"
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
 
 
@@ -69,6 +72,8 @@ def target_of(include: str) -> str | None:
 def allowed(source: str, target: str, include: str) -> bool:
     if source == target or source == "main":
         return True
+    if source == APP_TOP:
+        return target in LIBRARIES or (target.startswith("app/") and target[4:] in APP)
     if source.startswith("app/"):
         command = source[4:]
         if target in LIBRARIES or include == "app/exit_status.h":
