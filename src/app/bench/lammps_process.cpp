@@ -1,31 +1,21 @@
 #include "app/bench/lammps_process.h"
 
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cerrno>
-#include <cstdlib>
-#include <cstring>
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
 
 #include "io/atomic_file.h"
 #include "process/child_process.h"
+#include "process/program_path.h"
 
 namespace debrisbox {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-int wait_for(pid_t pid) {
-  int raw = 0;
-  while (::waitpid(pid, &raw, 0) < 0) {
-    if (errno != EINTR) throw std::runtime_error(std::string("waiting for LAMMPS: ") + std::strerror(errno));
-  }
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + (WIFSIGNALED(raw) ? WTERMSIG(raw) : 0);
-}
 
 std::string tail(const std::string& text, std::size_t chars) {
   return text.size() <= chars ? text : "..." + text.substr(text.size() - chars);
@@ -43,17 +33,6 @@ std::vector<std::string> lammps_arguments(const LammpsPrograms& p, const fs::pat
 }
 
 }  // namespace
-
-std::optional<fs::path> find_on_path(const std::string& program, const std::string& path_list) {
-  std::stringstream dirs(path_list);
-  std::string dir;
-  while (std::getline(dirs, dir, ':')) {
-    const fs::path candidate = fs::path(dir.empty() ? "." : dir) / program;
-    std::error_code ec;
-    if (fs::is_regular_file(candidate, ec) && ::access(candidate.c_str(), X_OK) == 0) return candidate;
-  }
-  return std::nullopt;
-}
 
 std::optional<LoopTime> parse_loop_time(const std::string& log) {
   std::optional<LoopTime> found;
@@ -81,11 +60,9 @@ std::string parse_lammps_version(const std::string& log) {
 }
 
 std::optional<std::string> find_lammps_programs(LammpsPrograms& programs) {
-  const char* path = std::getenv("PATH");
-  const std::string path_list = path ? path : "";
-  const auto env = find_on_path("env", path_list);
-  const auto lmp = find_on_path("lmp", path_list);
-  const auto mpirun = find_on_path("mpirun", path_list);
+  const auto env = find_on_path("env");
+  const auto lmp = find_on_path("lmp");
+  const auto mpirun = find_on_path("mpirun");
   if (!lmp) return "lmp (LAMMPS) is not on PATH: install Debian's lammps package (README, Set-up)";
   if (!mpirun) return "mpirun is not on PATH: install Open MPI (Debian's lammps package brings it)";
   if (!env) return "env is not on PATH";
@@ -97,8 +74,10 @@ LammpsRun run_lammps(const LammpsPrograms& programs, const fs::path& deck_dir, i
   const fs::path output = deck_dir / "output.bench";
   const fs::path log_file = deck_dir / "log.bench";
   fs::remove(log_file);
-  const pid_t pid = start_child(programs.env, lammps_arguments(programs, fs::absolute(deck_dir), ranks), output);
-  const int status = wait_for(pid);
+  const int status =
+      spawn(programs.env, lammps_arguments(programs, fs::absolute(deck_dir), ranks), background_job(output))
+          .wait()
+          .shell_code();
   LammpsRun run;
   if (fs::exists(log_file)) run.log = read_file(log_file);
   const auto loop = parse_loop_time(run.log);

@@ -10,9 +10,6 @@
 
 namespace debrisbox {
 
-// The first executable file named `program` in the directories of `path_list` (a PATH value), if any.
-std::optional<std::filesystem::path> find_on_path(const std::string& program, const std::string& path_list);
-
 // "Loop time of T on P procs for N steps with A atoms": the last such line of a LAMMPS log.
 struct LoopTime {
   double seconds = 0.0;
@@ -31,7 +28,7 @@ struct LammpsPrograms {
   std::filesystem::path mpirun;  // Open MPI's
 };
 
-// The programs from PATH, or a message naming the one missing.
+// The programs from PATH (process/program_path.h), or a message naming the one missing.
 std::optional<std::string> find_lammps_programs(LammpsPrograms& programs);
 
 struct LammpsRun {

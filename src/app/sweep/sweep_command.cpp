@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -22,6 +23,7 @@
 #include "common/scene_error.h"
 #include "io/atomic_file.h"
 #include "process/child_process.h"
+#include "process/program_path.h"
 #include "version.h"
 
 namespace debrisbox {
@@ -155,8 +157,9 @@ SweepSetup prepare_sweep(const SweepOptions& o) {
   return s;
 }
 
-// A run going: which, since when, and the temporary file its output goes to.
+// A run going: its process, which run, since when, and the temporary file its output goes to.
 struct Running {
+  ChildProcess child;
   std::size_t index = 0;
   std::chrono::steady_clock::time_point start;
   fs::path output;
@@ -174,16 +177,20 @@ std::vector<std::string> run_arguments(const SweepSetup& s, std::size_t k) {
   return args;
 }
 
-pid_t launch(const SweepSetup& s, std::size_t k, std::map<pid_t, Running>& running) {
+void launch(const SweepSetup& s, std::size_t k, std::vector<Running>& running) {
   const fs::path dir = run_dir(s, k);
   fs::create_directories(dir);
   std::error_code ec;
   fs::remove(dir / "summary.json", ec);  // an earlier sweep's: a row reads only the summary its own run wrote
   // Named as every temporary file (`.NAME.tmp.PID`), so that a run into the folder clears it once we are gone.
   const fs::path output = dir / (".log.txt.tmp." + std::to_string(::getpid()));
-  const pid_t pid = start_child(s.exe, run_arguments(s, k), output);
-  running.emplace(pid, Running{k, std::chrono::steady_clock::now(), output});
-  return pid;
+  running.push_back(Running{spawn(s.exe, run_arguments(s, k), background_job(output)), k,
+                            std::chrono::steady_clock::now(), output});
+}
+
+// The first run (in start order) that has ended, when one has; it does not wait.
+std::vector<Running>::iterator ended_run(std::vector<Running>& running) {
+  return std::find_if(running.begin(), running.end(), [](Running& r) { return r.child.try_wait().has_value(); });
 }
 
 // A run has ended: its output becomes log.txt (atomically), its summary.json its row.
@@ -218,25 +225,24 @@ void write_table(const SweepSetup& s) {
 // Runs every run, s.jobs at once; returns the signal that stopped the sweep, or 0. A signal is passed on once to
 // the runs going (each writes its checkpoint), and no run starts after it.
 int run_all(SweepSetup& s, SweepProgress& progress) {
-  std::map<pid_t, Running> running;
+  std::vector<Running> running;
   std::size_t next = 0;
   bool passed_on = false;
   while (true) {
     const int stop_signal = interrupt_signal();
     if (stop_signal && !passed_on) {
-      for (const auto& [pid, r] : running) ::kill(pid, stop_signal);
+      for (Running& r : running) r.child.send_signal(stop_signal);
       passed_on = true;
     }
     while (!stop_signal && running.size() < s.jobs && next < s.results.size()) launch(s, next++, running);
     if (running.empty()) return stop_signal;
-    if (const std::optional<ChildExit> e = ended_child()) {
-      const auto it = running.find(e->pid);
-      if (it == running.end()) continue;
-      collect(s, it->second, e->status);
-      const SweepResult& row = s.results[it->second.index];
-      running.erase(it);
+    if (const auto ended = ended_run(running); ended != running.end()) {
+      const int status = ended->child.status()->shell_code();
+      collect(s, *ended, status);
+      const SweepResult& row = s.results[ended->index];
+      running.erase(ended);
       write_table(s);
-      progress.finished(row.run.folder, e->status, !row.done(), running.size());
+      progress.finished(row.run.folder, status, !row.done(), running.size());
       continue;
     }
     progress.tick(running.size());

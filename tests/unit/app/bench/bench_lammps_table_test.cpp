@@ -1,6 +1,6 @@
 // `bench --vs-lammps`'s pure parts (src/app/bench/bench_lammps_table.h, src/app/bench/lammps_process.h): the options it
 // refuses, the cases it plans, medians and ratios, the table and CSV, LAMMPS's loop-time and version lines, and
-// finding a program on PATH. No timing: nothing here runs LAMMPS or measures a clock.
+// finding a program on PATH (src/process/program_path.h). No timing: nothing here runs LAMMPS or measures a clock.
 #include "app/bench/bench_lammps_table.h"
 
 #include <gtest/gtest.h>
@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "app/bench/lammps_process.h"
+#include "process/program_path.h"
 #include "unit/support/temp_dir.h"
 
 namespace debrisbox {
