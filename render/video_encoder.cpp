@@ -1,104 +1,42 @@
 #include "render/video_encoder.h"
 
 #include <fcntl.h>
-#include <signal.h>
-#include <sys/prctl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
-#include <cstdlib>
+#include <csignal>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
-#include <string_view>
-
-extern char** environ;
 
 #include "common/format.h"
+#include "process/program_path.h"
 #include "render/yuv420.h"
 
 namespace debrisbox {
 namespace {
 
-// Blocks SIGPIPE in this thread while writing to ffmpeg, so that an ffmpeg which died makes write() fail
-// with EPIPE (reported as an error) instead of killing the whole simulation; a SIGPIPE raised meanwhile is
-// consumed before the mask is restored.
-class SigpipeBlock {
- public:
-  SigpipeBlock() {
-    sigemptyset(&pipe_);
-    sigaddset(&pipe_, SIGPIPE);
-    sigset_t pending;
-    sigpending(&pending);
-    was_pending_ = sigismember(&pending, SIGPIPE) == 1;
-    pthread_sigmask(SIG_BLOCK, &pipe_, &old_);
-  }
-  ~SigpipeBlock() {
-    if (!was_pending_) {
-      const timespec zero{0, 0};
-      while (sigtimedwait(&pipe_, nullptr, &zero) == SIGPIPE) {
-      }
-    }
-    pthread_sigmask(SIG_SETMASK, &old_, nullptr);
-  }
-  SigpipeBlock(const SigpipeBlock&) = delete;
-  SigpipeBlock& operator=(const SigpipeBlock&) = delete;
-
- private:
-  sigset_t pipe_, old_;
-  bool was_pending_ = false;
-};
-
-// The executable `name` on PATH, or empty.
-std::string find_on_path(const std::string& name) {
-  const char* path = std::getenv("PATH");
-  if (!path) return {};
-  std::string_view rest(path);
-  while (true) {
-    const auto colon = rest.find(':');
-    std::string dir(rest.substr(0, colon));
-    if (dir.empty()) dir = ".";
-    const std::string candidate = dir + "/" + name;
-    if (::access(candidate.c_str(), X_OK) == 0) return candidate;
-    if (colon == std::string_view::npos) return {};
-    rest.remove_prefix(colon + 1);
-  }
-}
-
-// Starts ffmpeg (`exe`, found beforehand: only async-signal-safe calls run between fork and exec) reading
-// `input`, its messages to `log`. It runs in a process group of its own, so that a Ctrl-C at the terminal
-// reaches debrisbox alone (which writes a checkpoint, then stops ffmpeg itself), and it dies with the thread
-// that started it (PR_SET_PDEATHSIG): a debrisbox killed by SIGKILL must not leave an ffmpeg behind, still
-// writing a video nobody will use into the folder that a resumed run is clearing. Returns 0 or an errno.
-int start_ffmpeg(const std::string& exe, char* const* argv, int input, const char* log, pid_t& child) {
-  const pid_t parent = ::getpid();
-  const pid_t pid = ::fork();
-  if (pid < 0) return errno;
-  if (pid == 0) {
-    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-    if (::getppid() != parent) ::_exit(127);  // the parent died before prctl took effect
-    ::setpgid(0, 0);
-    const int err = ::open(log, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    const int out = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
-    if (err < 0 || out < 0 || ::dup2(input, STDIN_FILENO) < 0 || ::dup2(out, STDOUT_FILENO) < 0 ||
-        ::dup2(err, STDERR_FILENO) < 0) {
-      ::_exit(127);
-    }
-    ::execve(exe.c_str(), argv, environ);
-    ::_exit(127);
-  }
-  child = pid;
-  return 0;
+// ffmpeg reading frames on stdin, its messages to `log`. It runs in a process group of its own, so that a Ctrl-C
+// at the terminal reaches debrisbox alone (which writes a checkpoint, then stops ffmpeg itself), and it dies with
+// the thread that started it: a debrisbox killed by SIGKILL must not leave an ffmpeg behind, still writing a video
+// nobody will use into the folder that a resumed run is clearing.
+SpawnOptions ffmpeg_streams(const std::filesystem::path& log) {
+  SpawnOptions o;
+  o.stdin_from = InputSource::pipe();
+  o.stdout_to = OutputSink::null();
+  o.stderr_to = OutputSink::to_file(log);
+  o.own_process_group = true;
+  o.parent_death_signal = SIGKILL;
+  return o;
 }
 
 // ffmpeg's command line: I420 frames on stdin (yuv420.h), BT.709 at limited range, and the stream tagged so.
 std::vector<std::string> ffmpeg_arguments(int width, int height, double fps, const std::string& preset, int threads,
                                           const std::string& output) {
   const std::string size = std::to_string(width) + "x" + std::to_string(height);
-  std::vector<std::string> args = {"ffmpeg", "-y", "-loglevel", "error", "-f", "rawvideo", "-pixel_format",
+  std::vector<std::string> args = {"-y", "-loglevel", "error", "-f", "rawvideo", "-pixel_format",
                                    "yuv420p", "-video_size", size, "-framerate", format_double(fps, "%.6g"), "-i", "-",
                                    "-c:v", "libx264"};
   if (!preset.empty()) args.insert(args.end(), {"-preset", preset});
@@ -111,7 +49,7 @@ std::vector<std::string> ffmpeg_arguments(int width, int height, double fps, con
 
 }  // namespace
 
-bool VideoEncoder::on_path(const std::string& name) { return !find_on_path(name).empty(); }
+bool VideoEncoder::on_path(const std::string& name) { return find_on_path(name).has_value(); }
 
 VideoEncoder::VideoEncoder(std::filesystem::path output, int width, int height, double fps, std::string preset,
                            int threads)
@@ -121,8 +59,8 @@ VideoEncoder::VideoEncoder(std::filesystem::path output, int width, int height, 
                                 std::to_string(height) + " must be positive and even (yuv420p)");
   }
   if (!(fps > 0)) throw std::invalid_argument("video " + output_.string() + ": frame rate must be > 0");
-  const std::string ffmpeg = find_on_path("ffmpeg");
-  if (ffmpeg.empty()) {
+  const std::optional<std::filesystem::path> ffmpeg = find_on_path("ffmpeg");
+  if (!ffmpeg) {
     throw std::runtime_error("video " + output_.string() +
                              ": ffmpeg is not on PATH (Debian: apt-get install ffmpeg)");
   }
@@ -136,30 +74,17 @@ VideoEncoder::VideoEncoder(std::filesystem::path output, int width, int height, 
   temp_ = dir / ("." + output_.filename().string() + ".tmp." + pid);
   log_ = dir / ("." + output_.filename().string() + ".log.tmp." + pid);
 
-  std::vector<std::string> args = ffmpeg_arguments(width, height, fps, preset, threads, temp_.string());
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-
-  // O_CLOEXEC: no other child (e.g. a second encoder) inherits the write end, which would keep ffmpeg
-  // from ever seeing the end of its input.
-  int fds[2];
-  if (::pipe2(fds, O_CLOEXEC) != 0) {
-    throw std::runtime_error("video " + output_.string() + ": pipe: " + std::strerror(errno));
-  }
-  const int rc = start_ffmpeg(ffmpeg, argv.data(), fds[0], log_.c_str(), pid_);
-  ::close(fds[0]);
-  if (rc != 0) {
-    ::close(fds[1]);
-    pid_ = -1;
+  try {
+    ffmpeg_.emplace(spawn(*ffmpeg, ffmpeg_arguments(width, height, fps, preset, threads, temp_.string()),
+                          ffmpeg_streams(log_)));
+  } catch (const SpawnError& e) {
     std::filesystem::remove(log_, ec);
-    throw std::runtime_error("video " + output_.string() + ": cannot start ffmpeg (" + std::strerror(rc) +
-                             (rc == ENOENT ? "; install it: apt-get install ffmpeg)" : ")"));
+    throw std::runtime_error("video " + output_.string() + ": cannot start ffmpeg (" + std::strerror(e.error()) +
+                             (e.error() == ENOENT ? "; install it: apt-get install ffmpeg)" : ")"));
   }
-  pipe_fd_ = fds[1];
   // A pipe of a whole frame (up to the system's limit, 1 MiB by default) instead of Linux's 64 KiB: ffmpeg
   // wakes once a frame instead of a dozen times. Best effort.
-  ::fcntl(pipe_fd_, F_SETPIPE_SZ, static_cast<int>(std::min<std::size_t>(
+  ::fcntl(ffmpeg_->stdin_fd(), F_SETPIPE_SZ, static_cast<int>(std::min<std::size_t>(
                                       static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3 / 2,
                                       std::size_t{1} << 20)));
 }
@@ -167,13 +92,10 @@ VideoEncoder::VideoEncoder(std::filesystem::path output, int width, int height, 
 VideoEncoder::~VideoEncoder() { abandon(); }
 
 void VideoEncoder::abandon() noexcept {
-  if (pipe_fd_ >= 0) ::close(pipe_fd_), pipe_fd_ = -1;
-  if (pid_ > 0) {
-    ::kill(pid_, SIGKILL);  // our own child: the partial video is discarded anyway
-    int status = 0;
-    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
-    }
-    pid_ = -1;
+  if (ffmpeg_) {
+    ffmpeg_->close_stdin();
+    ffmpeg_->kill_and_wait();  // our own child: the partial video is discarded anyway
+    ffmpeg_.reset();
   }
   std::error_code ec;
   std::filesystem::remove(temp_, ec);
@@ -198,49 +120,33 @@ void VideoEncoder::add_frame(const std::uint8_t* rgb, std::size_t size) {
     throw std::invalid_argument("video " + output_.string() + ": frame of " + std::to_string(size) +
                                 " bytes, expected " + std::to_string(expected));
   }
-  if (pipe_fd_ < 0) throw std::runtime_error("video " + output_.string() + ": already closed");
+  if (!ffmpeg_ || ffmpeg_->stdin_fd() < 0) throw std::runtime_error("video " + output_.string() + ": already closed");
   rgb_to_i420(rgb, width_, height_, yuv_);
-  SigpipeBlock block;
-  const auto* p = yuv_.data();
-  std::size_t left = yuv_.size();
-  while (left > 0) {
-    const ssize_t n = ::write(pipe_fd_, p, left);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const int err = n < 0 ? errno : EIO;
-      // ffmpeg has gone: wait for it so that its message is complete.
-      ::close(pipe_fd_), pipe_fd_ = -1;
-      int status = 0;
-      while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
-      }
-      pid_ = -1;
-      const std::string msg = log_tail();
-      abandon();
-      throw std::runtime_error("video " + output_.string() + ": ffmpeg stopped reading frames (" +
-                               std::strerror(err) + "): " + msg);
-    }
-    p += n, left -= static_cast<std::size_t>(n);
+  if (const int err = ffmpeg_->write_stdin(yuv_.data(), yuv_.size())) {
+    // ffmpeg has gone: wait for it so that its message is complete.
+    ffmpeg_->close_stdin();
+    ffmpeg_->wait();
+    const std::string msg = log_tail();
+    abandon();
+    throw std::runtime_error("video " + output_.string() + ": ffmpeg stopped reading frames (" + std::strerror(err) +
+                             "): " + msg);
   }
   ++frames_;
 }
 
 void VideoEncoder::close() {
-  if (pid_ <= 0) throw std::runtime_error("video " + output_.string() + ": already closed");
+  if (!ffmpeg_) throw std::runtime_error("video " + output_.string() + ": already closed");
   if (frames_ == 0) {
     abandon();
     throw std::runtime_error("video " + output_.string() + ": no frames were given");
   }
-  ::close(pipe_fd_), pipe_fd_ = -1;  // end of input: ffmpeg flushes and writes the moov atom
-  int status = 0;
-  while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
-  }
-  pid_ = -1;
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    const std::string how = WIFEXITED(status) ? "exit status " + std::to_string(WEXITSTATUS(status))
-                                              : "signal " + std::to_string(WTERMSIG(status));
+  ffmpeg_->close_stdin();  // end of input: ffmpeg flushes and writes the moov atom
+  const ChildExit status = ffmpeg_->wait();
+  ffmpeg_.reset();
+  if (!status.success()) {
     const std::string msg = log_tail();
     abandon();
-    throw std::runtime_error("video " + output_.string() + ": ffmpeg failed (" + how + "): " + msg);
+    throw std::runtime_error("video " + output_.string() + ": ffmpeg failed (" + status.describe() + "): " + msg);
   }
   std::error_code ec;
   std::filesystem::rename(temp_, output_, ec);

@@ -4,12 +4,13 @@
 // The video appears at its path only when close() succeeds (written as .NAME.tmp.PID beside it, then renamed).
 #pragma once
 
-#include <sys/types.h>
-
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "process/child_process.h"
 
 namespace debrisbox {
 
@@ -48,8 +49,7 @@ class VideoEncoder {
   std::filesystem::path output_, temp_, log_;
   int width_, height_;
   int frames_ = 0;
-  int pipe_fd_ = -1;  // ffmpeg's stdin
-  pid_t pid_ = -1;
+  std::optional<ChildProcess> ffmpeg_;  // until close() or abandon() has reaped it
   std::vector<std::uint8_t> yuv_;  // the frame being piped, converted (reused)
 };
 
