@@ -1,13 +1,12 @@
 #include "plots/gnuplot.h"
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <exception>
 #include <future>
+#include <optional>
 #include <stdexcept>
 #include <system_error>
 #include <thread>
@@ -15,6 +14,8 @@
 
 #include "common/format.h"
 #include "io/atomic_file.h"
+#include "process/child_process.h"
+#include "process/program_path.h"
 #include "version.h"
 
 namespace debrisbox {
@@ -78,13 +79,23 @@ GnuplotFiles gnuplot_files(const std::string& plots_dir, const std::string& name
   return f;
 }
 
-// gnuplot's exit code (128 + the signal when one ended it, -1 when it could not be started), its output
-// left in the log file.
-int run_gnuplot(const GnuplotFiles& f) {
-  const std::string command = "cd " + shell_quote(f.dir.string()) + " && gnuplot " + shell_quote(f.temp_script) +
-                              " > " + shell_quote(f.log) + " 2>&1";
-  const int status = std::system(command.c_str());
-  return status == -1 ? -1 : WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+constexpr const char* kNotOnPath = "not found on PATH";
+
+// Why gnuplot failed (how it ended, or why it could not be started), empty when it succeeded; what it printed
+// is left in the log file. It runs in the plots folder, where the scripts name their data files from.
+std::string run_gnuplot(const GnuplotFiles& f) {
+  const std::optional<fs::path> gnuplot = find_on_path("gnuplot");
+  if (!gnuplot) return kNotOnPath;
+  SpawnOptions streams;
+  streams.stdout_to = OutputSink::to_file(f.dir / f.log);
+  streams.stderr_to = OutputSink::same_as_stdout();
+  streams.working_dir = f.dir;
+  try {
+    const ChildExit how = spawn(*gnuplot, {f.temp_script}, streams).wait();
+    return how.success() ? std::string() : how.describe();
+  } catch (const SpawnError& e) {
+    return e.what();
+  }
 }
 
 // What gnuplot said, pointing into the user's script rather than the temporary copy it ran, trimmed,
@@ -102,11 +113,11 @@ std::string gnuplot_messages(const GnuplotFiles& f, const std::string& name) {
 }
 
 // Throws unless gnuplot succeeded and drew something; then moves the PNG into place.
-void finish_png(const GnuplotFiles& f, int code, const std::string& messages) {
-  if (code != 0) {
-    std::string what = "gnuplot failed on " + f.script.string() + " (exit status " + std::to_string(code) + ")";
+void finish_png(const GnuplotFiles& f, const std::string& failure, const std::string& messages) {
+  if (!failure.empty()) {
+    std::string what = "gnuplot failed on " + f.script.string() + " (" + failure + ")";
     if (!messages.empty()) what += ":\n" + messages;
-    if (code == 127) what += "\n(is gnuplot installed and on PATH?)";
+    if (failure == kNotOnPath) what += "\n(is gnuplot installed and on PATH?)";
     throw std::runtime_error(what);
   }
   std::error_code ec;
@@ -143,8 +154,8 @@ PlotResult render_gnuplot(const std::string& plots_dir, const std::string& name,
   temps.add(f.dir / f.temp_script);
   temps.add(f.dir / f.log);
   write_file_atomically(f.dir / f.temp_script, preamble(name, f.temp_png, width, height) + body);
-  const int code = run_gnuplot(f);
-  finish_png(f, code, gnuplot_messages(f, name));
+  const std::string failure = run_gnuplot(f);
+  finish_png(f, failure, gnuplot_messages(f, name));
   return PlotResult{name, f.png.string(), f.script.string()};
 }
 
@@ -207,11 +218,5 @@ std::string top_left_key(int rows, int height) {
 }
 
 }  // namespace gnuplot
-
-std::string shell_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
 
 }  // namespace debrisbox

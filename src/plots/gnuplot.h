@@ -55,7 +55,4 @@ std::string top_left_key(int rows, int height);
 
 }  // namespace gnuplot
 
-// `s` as a POSIX shell single-quoted word.
-std::string shell_quote(const std::string& s);
-
 }  // namespace debrisbox

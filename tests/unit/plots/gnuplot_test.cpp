@@ -91,11 +91,6 @@ TEST(GnuplotText, NumbersKeepTenDigitsAndSpellNaN) {
   EXPECT_EQ(gnuplot::number(INFINITY), "NaN");
 }
 
-TEST(GnuplotText, ShellQuoteSurvivesQuotes) {
-  EXPECT_EQ(shell_quote("a b"), "'a b'");
-  EXPECT_EQ(shell_quote("it's"), "'it'\\''s'");
-}
-
 TEST(GnuplotText, DataPathIsRelativeToThePlotsFolder) {
   const fs::path root = fs::temp_directory_path() / "debrisbox_data_path_test";
   EXPECT_EQ(gnuplot::data_path(root / "run" / "plots", root / "run" / "series.csv"), "../series.csv");
