@@ -63,7 +63,7 @@ std::optional<std::string> find_lammps_programs(LammpsPrograms& programs) {
   const auto env = find_on_path("env");
   const auto lmp = find_on_path("lmp");
   const auto mpirun = find_on_path("mpirun");
-  if (!lmp) return "lmp (LAMMPS) is not on PATH: install Debian's lammps package (README, Set-up)";
+  if (!lmp) return "lmp (LAMMPS) is not on PATH: install Debian's lammps package (README, command 2)";
   if (!mpirun) return "mpirun is not on PATH: install Open MPI (Debian's lammps package brings it)";
   if (!env) return "env is not on PATH";
   programs = {*env, *lmp, *mpirun};
