@@ -8,8 +8,6 @@ namespace debrisbox {
 
 namespace {
 
-std::string g(double v) { return format_double(v, "%.17g"); }
-
 std::string type_list(const std::vector<int>& types) {
   std::string s;
   for (int t : types) s += " " + std::to_string(t);
@@ -30,7 +28,7 @@ void setup(const LammpsDeckSpec& d, std::string& s) {
   s += "comm_style tiled\ncomm_modify vel yes\n";
   s += "read_data " + d.data_file + "\n";
   s += "# debrisbox's masses: rho_s pi r^2 per metre of depth (read_data's are 4/3 pi r^3 rho)\n";
-  s += "set group all density/disc " + g(d.density) + "\n\n";
+  s += "set group all density/disc " + format_exact(d.density) + "\n\n";
   s += "group frozen type" + type_list(d.frozen_types) + "\n";
   s += "group mobile subtract all frozen\n";
   for (const auto& [name, types] : d.material_groups) s += "group " + name + " type" + type_list(types) + "\n";
@@ -41,13 +39,14 @@ void model(const LammpsDeckSpec& d, std::string& s) {
   s += "pair_style granular\n";
   for (const std::string& p : d.pair_coeffs) s += "pair_coeff " + p + "\n";
   s += "# two fixed disks never interact (debrisbox skips fixed-fixed pairs)\n";
-  s += "neighbor " + g(d.skin) + " bin\nneigh_modify delay 0 every 1 check yes exclude group frozen frozen\n\n";
+  s += "neighbor " + format_exact(d.skin) +
+       " bin\nneigh_modify delay 0 every 1 check yes exclude group frozen frozen\n\n";
   for (std::size_t k = 0; k < d.planes.size(); ++k) {
     const LammpsPlaneFix& p = d.planes[k];
     const std::string region = "wall" + std::to_string(k + 1);
     s += "# wall \"" + p.plane.wall + "\": one straight edge across the box, exactly this plane\n";
-    s += "region " + region + " plane " + g(p.plane.point.x) + " " + g(p.plane.point.y) + " 0 " + g(p.plane.normal.x) +
-         " " + g(p.plane.normal.y) + " 0 side in\n";
+    s += "region " + region + " plane " + format_exact(p.plane.point.x) + " " + format_exact(p.plane.point.y) + " 0 " +
+         format_exact(p.plane.normal.x) + " " + format_exact(p.plane.normal.y) + " 0 side in\n";
     s += "fix " + region + "_" + p.group + " " + p.group + " wall/gran/region granular " + p.law_words + " region " +
          region + "\n";
   }
@@ -56,8 +55,8 @@ void model(const LammpsDeckSpec& d, std::string& s) {
   s += "fix integrate mobile nve/sphere disc\n";
   const double gmag = std::hypot(d.gravity.x, d.gravity.y);
   if (gmag > 0.0) {
-    s += "fix gravity mobile gravity " + g(gmag) + " vector " + g(d.gravity.x / gmag) + " " + g(d.gravity.y / gmag) +
-         " 0\n";
+    s += "fix gravity mobile gravity " + format_exact(gmag) + " vector " + format_exact(d.gravity.x / gmag) + " " +
+         format_exact(d.gravity.y / gmag) + " 0\n";
   }
   s += "fix plane all enforce2d\n";
   s += "fix balance all balance 1000 1.1 rcb\n\n";
@@ -71,7 +70,7 @@ void outputs(const LammpsDeckSpec& d, std::string& s) {
   s += "compute ke all reduce sum v_ke_atom\n";
   s += "compute speed mobile reduce ave v_speed_atom\ncompute vmax mobile reduce max v_speed_atom\n";
   s += "compute vmean mobile reduce ave vx vy\n";
-  s += "variable time_s equal time+" + g(d.time_origin) + "\n";
+  s += "variable time_s equal time+" + format_exact(d.time_origin) + "\n";
   s += "variable mobile_count equal count(mobile)\n";
   s += "fix series all ave/time 1 1 " + std::to_string(d.output_steps) +
        " v_time_s c_ke c_speed c_vmax c_vmean[1] c_vmean[2] v_mobile_count file series.lammps.txt\n";
@@ -89,7 +88,7 @@ std::string lammps_input_text(const LammpsDeckSpec& d) {
   setup(d, s);
   model(d, s);
   outputs(d, s);
-  s += "timestep " + g(d.dt) + "\n";
+  s += "timestep " + format_exact(d.dt) + "\n";
   s += "variable steps index " + std::to_string(d.steps) + "\n";
   s += "run ${steps}\n\n";
   s += "# the final state, as debrisbox's particles.from_file reads it (format lammps_dump, fixed_types" +

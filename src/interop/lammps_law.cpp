@@ -63,10 +63,9 @@ LammpsLaw lammps_law(const InteractionClass& c, const std::string& scene_file, c
 }
 
 std::string lammps_law_words(const LammpsLaw& l) {
-  const auto g = [](double v) { return format_double(v, "%.17g"); };
-  std::string s = "hooke " + g(l.kn) + " " + g(l.damping);
-  s += l.history ? " tangential linear_history " + g(l.kt) + " " : " tangential linear_nohistory ";
-  s += g(l.xgammat) + " " + g(l.mu);
+  std::string s = "hooke " + format_exact(l.kn) + " " + format_exact(l.damping);
+  s += l.history ? " tangential linear_history " + format_exact(l.kt) + " " : " tangential linear_nohistory ";
+  s += format_exact(l.xgammat) + " " + format_exact(l.mu);
   s += l.tsuji ? " damping tsuji" : " damping velocity";
   return s + " limit_damping";
 }

@@ -194,10 +194,7 @@ std::string quote(const std::string& s) {
   return out + "'";
 }
 
-std::string number(double v) {
-  if (!std::isfinite(v)) return "NaN";
-  return format_double(v, "%.10g");
-}
+std::string number(double v) { return format_finite_or(v, "%.10g", "NaN"); }
 
 std::string data_path(const fs::path& plots_dir, const fs::path& file) {
   std::error_code ec;

@@ -9,10 +9,9 @@ namespace debrisbox {
 
 namespace {
 
+// A number in the report's columns: "-" when there is none, "inf" for an error over a spread of zero.
 std::string cell(double v, const char* format = "%.4g") {
-  if (std::isnan(v)) return "-";
-  if (std::isinf(v)) return "inf";
-  return format_double(v, format);
+  return std::isinf(v) ? "inf" : format_finite_or(v, format, "-");
 }
 
 std::string padded(const std::string& s, std::size_t width) {

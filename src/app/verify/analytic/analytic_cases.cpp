@@ -26,7 +26,6 @@ const double kMass = kDensity * M_PI * kR * kR;  // 706.86 kg per metre of depth
 const double kInertia = 0.5 * kMass * kR * kR;
 const double kTheta = 30.0 * M_PI / 180.0;
 
-std::string num(double v) { return format_double(v, "%.17g"); }
 std::string short_num(double v) { return format_double(v, "%g"); }
 
 // A case's scene as loaded, the state it starts from (which a case may still adjust: positions that depend
@@ -53,7 +52,8 @@ std::unique_ptr<Simulation> start(const CaseScene& c) { return make_simulation(c
 
 // The law block of a scene: both classes alike, dashpots from a restitution.
 std::string law_json(double mu, double restitution) {
-  const std::string law = R"({"kn": 9e6, "ks": 3e6, "mu": )" + num(mu) + R"(, "restitution": )" + num(restitution) + "}";
+  const std::string law =
+      R"({"kn": 9e6, "ks": 3e6, "mu": )" + format_exact(mu) + R"(, "restitution": )" + format_exact(restitution) + "}";
   return R"("contact": {"particle_particle": )" + law + R"(, "particle_wall": )" + law + "}";
 }
 
@@ -196,9 +196,10 @@ InclineMotion run_incline(double mu, double x0, double ratio) {
   const double d = incline_overlap();
   const double px = x0 + 2.0 * ux + (kR - d) * nx, py = 2.0 * uy + (kR - d) * ny;
   const std::string json = R"({"gravity": [0, -9.81],
-    "particles": {"list": [{"position": [)" + num(px) + ", " + num(py) + R"(], "radius": 0.3}]},
-    "geometry": {"walls": [{"name": "incline", "points": [[)" + num(x0) + ", 0], [" + num(x0 + 60.0 * ux) + ", " +
-                           num(60.0 * uy) + R"(]], "element_length": 1000}]},
+    "particles": {"list": [{"position": [)" + format_exact(px) + ", " + format_exact(py) + R"(], "radius": 0.3}]},
+    "geometry": {"walls": [{"name": "incline", "points": [[)" + format_exact(x0) + ", 0], [" +
+                           format_exact(x0 + 60.0 * ux) + ", " + format_exact(60.0 * uy) +
+                           R"(]], "element_length": 1000}]},
     )" + law_json(mu, 0.05) + ",\n" + kTimeJson + "}";
   const CaseScene c = case_scene(json, ratio);
   auto sim = start(c);
@@ -259,7 +260,8 @@ std::vector<AnalyticResult> slide_to_roll_case(double ratio) {
   constexpr double kMu = 0.2, kV0 = 2.0;
   const double d = kMass * kG / kKn, lever = kR - 0.5 * d, lambda2 = lever * lever / (kR * kR);
   const std::string json = R"({"gravity": [0, -9.81],
-    "particles": {"list": [{"position": [0, )" + num(kR - d) + R"(], "radius": 0.3, "velocity": [)" + num(kV0) + R"(, 0]}]},
+    "particles": {"list": [{"position": [0, )" + format_exact(kR - d) + R"(], "radius": 0.3, "velocity": [)" +
+                           format_exact(kV0) + R"(, 0]}]},
     "geometry": {"walls": [{"name": "floor", "points": [[-5, 0], [100, 0]], "element_length": 1000}]},
     )" + law_json(kMu, 0.05) + ",\n" + kTimeJson + "}";
   const CaseScene c = case_scene(json, ratio);
@@ -303,7 +305,8 @@ struct Oblique {
 Oblique run_oblique(double vt, double mu, double ratio) {
   constexpr double kVn = 1.0;
   const std::string json = R"({"gravity": [0, 0],
-    "particles": {"list": [{"position": [0, 0.31], "radius": 0.3, "velocity": [)" + num(vt) + ", " + num(-kVn) + R"(]}]},
+    "particles": {"list": [{"position": [0, 0.31], "radius": 0.3, "velocity": [)" + format_exact(vt) + ", " +
+                           format_exact(-kVn) + R"(]}]},
     "geometry": {"walls": [{"name": "floor", "points": [[-5, 0], [50, 0]], "element_length": 1000}]},
     )" + law_json(mu, 0.5) + ",\n" + kTimeJson + "}";
   CaseScene c = case_scene(json, ratio);
@@ -365,7 +368,8 @@ std::vector<AnalyticResult> static_stack_case(double ratio) {
   constexpr int kN = 10;
   std::string list;
   for (int k = 0; k < kN; ++k) {
-    list += std::string(k ? ", " : "") + R"({"position": [0, )" + num(kR + 1e-6 + k * (2.0 * kR + 1e-6)) + R"(], "radius": 0.3})";
+    list += std::string(k ? ", " : "") + R"({"position": [0, )" + format_exact(kR + 1e-6 + k * (2.0 * kR + 1e-6)) +
+            R"(], "radius": 0.3})";
   }
   const std::string json = R"({"gravity": [0, -9.81], "particles": {"list": [)" + list + R"(]},
     "geometry": {"walls": [{"name": "floor", "points": [[-5, 0], [5, 0]], "element_length": 10}]},
