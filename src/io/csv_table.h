@@ -1,6 +1,7 @@
 // The CSV files debrisbox writes, read back (plots, `debrisbox compare`): '#' provenance lines, one header
-// line naming the columns, then numeric rows. An empty cell is NaN (head_radii.csv leaves one column short
-// when fewer particles are mobile at one of the two times), and so is a cell missing at the end of a row.
+// line naming the columns, then numeric rows. An empty cell is NaN (io/table_writer.h writes every NaN so;
+// head_radii.csv leaves one column short when fewer particles are mobile at one of the two times), and so is a
+// cell missing at the end of a row.
 // Every error names the file, and the line when it is about one.
 #pragma once
 
@@ -39,7 +40,7 @@ CsvTable read_csv_table(const std::filesystem::path& path);
 std::vector<std::string> read_csv_columns(const std::filesystem::path& path);
 
 // One CSV line split at its commas outside double quotes; a quoted cell is unquoted, a doubled quote in it is
-// one quote (RFC 4180, as app/sweep/sweep_table.h's csv_cell writes them). A trailing comma ends with an empty cell;
+// one quote (RFC 4180, as io/table_writer.h's csv_cell writes them). A trailing comma ends with an empty cell;
 // an empty line has no cells.
 std::vector<std::string> split_csv_line(const std::string& line);
 

@@ -1,10 +1,9 @@
 #include "app/sweep/sweep_table.h"
 
 #include <algorithm>
-#include <cmath>
 #include <sstream>
 
-#include "common/format.h"
+#include "io/table_writer.h"
 
 namespace debrisbox {
 
@@ -20,27 +19,30 @@ void add_numbers(const nlohmann::json& j, const std::string& name, Headlines& ou
   }
 }
 
-std::string number_cell(double v, const char* format = "%.9g") {
-  return std::isfinite(v) ? format_double(v, format) : std::string();
+// sweep.csv's columns: those of the grid's parameters and the runs' headline numbers are known only when it is
+// written.
+TableWriter sweep_table(const std::vector<SweepParameter>& parameters, const std::vector<std::string>& headlines) {
+  std::vector<TableColumn> c = {text_column("run")};
+  for (const SweepParameter& p : parameters) c.push_back(text_column(p.label()));
+  c.push_back(integer_column("seed"));
+  c.push_back(integer_column("exit_status"));
+  c.push_back(number_column("wall_time_s", "s", "%.3f"));
+  c.push_back(number_column("particle_steps_per_s", "1/s", "%.4g"));
+  for (const std::string& h : headlines) c.push_back(number_column(h, "", "%.9g"));
+  c.push_back(text_column("message"));
+  return TableWriter(std::move(c));
 }
 
-std::string header(const std::vector<SweepParameter>& parameters, const std::vector<std::string>& headlines) {
-  std::string h = "run";
-  for (const SweepParameter& p : parameters) h += "," + csv_cell(p.label());
-  h += ",seed,exit_status,wall_time_s,particle_steps_per_s";
-  for (const std::string& c : headlines) h += "," + csv_cell(c);
-  return h + ",message";
-}
-
-std::string row(const std::vector<SweepParameter>& parameters, const std::vector<std::string>& headlines,
-                const SweepResult& r) {
-  std::string line = r.run.folder;
-  for (std::size_t k = 0; k < parameters.size(); ++k) line += "," + csv_cell(parameters[k].values[r.run.values[k]]);
-  line += "," + (r.seed ? std::to_string(*r.seed) : std::string());
-  line += "," + (r.status ? std::to_string(*r.status) : std::string());
-  line += "," + number_cell(r.wall_s, "%.3f") + "," + number_cell(r.particle_steps_per_s, "%.4g");
-  for (const std::string& c : headlines) line += "," + number_cell(headline_value(r, c));
-  return line + "," + csv_cell(r.message);
+std::vector<TableCell> row(const std::vector<SweepParameter>& parameters, const std::vector<std::string>& headlines,
+                           const SweepResult& r) {
+  std::vector<TableCell> cells = {r.run.folder};
+  for (std::size_t k = 0; k < parameters.size(); ++k) cells.emplace_back(parameters[k].values[r.run.values[k]]);
+  cells.push_back(r.seed ? TableCell(*r.seed) : TableCell());
+  cells.push_back(r.status ? TableCell(*r.status) : TableCell());
+  cells.insert(cells.end(), {r.wall_s, r.particle_steps_per_s});
+  for (const std::string& c : headlines) cells.emplace_back(headline_value(r, c));
+  cells.emplace_back(r.message);
+  return cells;
 }
 
 }  // namespace
@@ -89,21 +91,12 @@ std::string first_error_line(const std::string& output) {
   return first.size() > 300 ? first.substr(0, 297) + "..." : first;
 }
 
-std::string csv_cell(const std::string& text) {
-  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
-  std::string quoted = "\"";
-  for (const char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return quoted + "\"";
-}
-
 std::string sweep_csv(const std::vector<std::string>& comments, const std::vector<SweepParameter>& parameters,
                       const std::vector<SweepResult>& results) {
   const std::vector<std::string> headlines = headline_columns(results);
-  std::string text;
-  for (const std::string& c : comments) text += "# " + c + "\n";
-  text += header(parameters, headlines) + "\n";
-  for (const SweepResult& r : results) text += row(parameters, headlines, r) + "\n";
-  return text;
+  TableText csv(sweep_table(parameters, headlines));
+  for (const SweepResult& r : results) csv.add(row(parameters, headlines, r));
+  return csv_comments(comments) + csv.text();
 }
 
 }  // namespace debrisbox

@@ -3,7 +3,8 @@
 //   run, one column per --set (its value), seed, exit_status, wall_time_s, particle_steps_per_s,
 //   the headline numbers of the run's summary.json (headline_numbers below), message.
 // A run that did not finish leaves its headline cells empty and says why in `message` (the first line of
-// its error); a run not started (the sweep was interrupted) has an empty exit status.
+// its error); a run not started (the sweep was interrupted) has an empty exit status. Cells are written by
+// io/table_writer.h (text quoted where it must be, NaN empty).
 #pragma once
 
 #include <cstdint>
@@ -46,9 +47,6 @@ double headline_value(const SweepResult& r, const std::string& column);
 // What a failed run said, as one line: its first "error: " line (without the prefix), else its first line
 // that is not blank; cut to 300 characters.
 std::string first_error_line(const std::string& output);
-
-// A CSV cell: in double quotes, its own doubled, when it holds a comma, a quote or a line break (RFC 4180).
-std::string csv_cell(const std::string& text);
 
 // The whole of sweep.csv: `comments` as '#' lines, then the header and the rows.
 std::string sweep_csv(const std::vector<std::string>& comments, const std::vector<SweepParameter>& parameters,

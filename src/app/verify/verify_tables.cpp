@@ -1,20 +1,12 @@
 #include "app/verify/verify_tables.h"
 
 #include <algorithm>
-#include <cmath>
 
-#include "app/sweep/sweep_table.h"
-#include "common/format.h"
+#include "io/table_writer.h"
 
 namespace debrisbox {
 
 namespace {
-
-std::string comment_lines(const std::vector<std::string>& comments) {
-  std::string text;
-  for (const std::string& c : comments) text += "# " + c + "\n";
-  return text;
-}
 
 // The index of variant `name` among a study's variants (its verdicts after the reference), or npos.
 std::size_t variant_index(const SceneStudy& s, const std::string& name) {
@@ -24,41 +16,77 @@ std::size_t variant_index(const SceneStudy& s, const std::string& name) {
   return std::string::npos;
 }
 
-std::string quantity_row(const SceneStudy& s, const QuantityStats& q, const std::vector<std::string>& variants) {
-  std::string line = csv_cell(s.name) + "," + csv_cell(q.name) + "," + table_number(q.reference) + "," +
-                     table_number(q.seed_mean) + "," + table_number(q.seed_spread) + "," + std::to_string(q.seed_runs) +
-                     "," + table_number(q.perturbation_spread) + "," + std::to_string(q.perturbation_runs) + "," +
-                     table_number(q.chaos_error);
+TableWriter scenes_table(const std::vector<std::string>& variants) {
+  std::vector<TableColumn> c = {text_column("scene"),
+                                text_column("quantity"),
+                                number_column("reference", "", "%.9g"),
+                                number_column("seed_mean", "", "%.9g"),
+                                number_column("seed_spread", "", "%.9g"),
+                                integer_column("seed_runs"),
+                                number_column("perturbation_spread", "", "%.9g"),
+                                integer_column("perturbation_runs"),
+                                number_column("chaos_error", "1", "%.9g")};
+  for (const std::string& v : variants) {
+    c.push_back(number_column(v + "_value", "", "%.9g"));
+    c.push_back(number_column(v + "_error_seed", "1", "%.9g"));
+    c.push_back(number_column(v + "_error_perturbation", "1", "%.9g"));
+  }
+  return TableWriter(std::move(c));
+}
+
+std::vector<TableCell> quantity_row(const SceneStudy& s, const QuantityStats& q,
+                                    const std::vector<std::string>& variants) {
+  std::vector<TableCell> cells = {s.name,        q.name,      q.reference,           q.seed_mean,
+                                  q.seed_spread, q.seed_runs, q.perturbation_spread, q.perturbation_runs,
+                                  q.chaos_error};
   for (const std::string& v : variants) {
     const std::size_t k = variant_index(s, v);
     if (k == std::string::npos || k >= q.values.size()) {
-      line += ",,,";
-      continue;
+      cells.insert(cells.end(), 3, TableCell());
+    } else {
+      cells.insert(cells.end(), {q.values[k], q.seed_errors[k], q.perturbation_errors[k]});
     }
-    line += "," + table_number(q.values[k]) + "," + table_number(q.seed_errors[k]) + "," +
-            table_number(q.perturbation_errors[k]);
   }
-  return line;
+  return cells;
 }
 
-std::string verdict_row(const SceneStudy& s, const VariantVerdict& v, bool median) {
-  const auto flag = [&](bool b) { return median ? std::string() : std::string(b ? "1" : "0"); };
-  return csv_cell(s.name) + "," + csv_cell(v.name) + "," + table_number(v.dt) + "," + table_number(v.dt_factor) + "," +
-         table_number(v.kn_factor) + "," + (v.status ? std::to_string(*v.status) : std::string()) + "," +
-         table_number(v.cpu_s) + "," + table_number(v.speedup) + "," + table_number(v.largest_seed_error) + "," +
-         csv_cell(v.largest_seed_quantity) + "," + table_number(v.largest_perturbation_error) + "," +
-         csv_cell(v.largest_perturbation_quantity) + "," + table_number(v.chaos_excess) + "," +
-         table_number(s.chaos_bound) + "," + table_number(v.energy_residual) + "," + table_number(v.max_overlap_ratio) +
-         "," + flag(v.within) + "," + flag(v.strictly_within) + "," + csv_cell(v.message);
+TableWriter frontier_table() {
+  return TableWriter(
+      {text_column("scene"), text_column("variant"), number_column("dt_s", "s", "%.9g"),
+       number_column("dt_factor", "1", "%.9g"), number_column("kn_factor", "1", "%.9g"), integer_column("exit_status"),
+       number_column("cpu_time_s", "s", "%.9g"), number_column("speedup", "1", "%.9g"),
+       number_column("largest_error_seed", "1", "%.9g"), text_column("largest_error_seed_quantity"),
+       number_column("largest_error_perturbation", "1", "%.9g"), text_column("largest_error_perturbation_quantity"),
+       number_column("chaos_excess", "1", "%.9g"), number_column("chaos_bound", "1", "%.9g"),
+       number_column("energy_residual", "1", "%.9g"), number_column("max_overlap_ratio", "1", "%.9g"),
+       integer_column("within"), integer_column("strictly_within"), text_column("message")});
+}
+
+// The median of the perturbations (`median`) is no run: it has no verdict.
+std::vector<TableCell> verdict_row(const SceneStudy& s, const VariantVerdict& v, bool median) {
+  const auto flag = [&](bool b) { return median ? TableCell() : TableCell(b); };
+  return {s.name,
+          v.name,
+          v.dt,
+          v.dt_factor,
+          v.kn_factor,
+          v.status ? TableCell(*v.status) : TableCell(),
+          v.cpu_s,
+          v.speedup,
+          v.largest_seed_error,
+          v.largest_seed_quantity,
+          v.largest_perturbation_error,
+          v.largest_perturbation_quantity,
+          v.chaos_excess,
+          s.chaos_bound,
+          v.energy_residual,
+          v.max_overlap_ratio,
+          flag(v.within),
+          flag(v.strictly_within),
+          v.message};
 }
 
 }  // namespace
-
-std::string table_number(double v) {
-  if (std::isnan(v)) return "";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  return format_double(v, "%.9g");
-}
 
 std::vector<std::string> variant_columns(const std::vector<SceneStudy>& studies) {
   std::vector<std::string> names;
@@ -72,30 +100,20 @@ std::vector<std::string> variant_columns(const std::vector<SceneStudy>& studies)
 
 std::string scenes_csv(const std::vector<std::string>& comments, const std::vector<SceneStudy>& studies) {
   const std::vector<std::string> variants = variant_columns(studies);
-  std::string text = comment_lines(comments);
-  text += "scene,quantity,reference,seed_mean,seed_spread,seed_runs,perturbation_spread,perturbation_runs,chaos_error";
-  for (const std::string& v : variants) {
-    text += "," + csv_cell(v + "_value") + "," + csv_cell(v + "_error_seed") + "," +
-            csv_cell(v + "_error_perturbation");
-  }
-  text += "\n";
+  TableText csv(scenes_table(variants));
   for (const SceneStudy& s : studies) {
-    for (const QuantityStats& q : s.quantities) text += quantity_row(s, q, variants) + "\n";
+    for (const QuantityStats& q : s.quantities) csv.add(quantity_row(s, q, variants));
   }
-  return text;
+  return csv_comments(comments) + csv.text();
 }
 
 std::string frontier_csv(const std::vector<std::string>& comments, const std::vector<SceneStudy>& studies) {
-  std::string text = comment_lines(comments);
-  text += "scene,variant,dt_s,dt_factor,kn_factor,exit_status,cpu_time_s,speedup,largest_error_seed,"
-          "largest_error_seed_quantity,largest_error_perturbation,largest_error_perturbation_quantity,chaos_excess,"
-          "chaos_bound,energy_residual,max_overlap_ratio,within,strictly_within,message\n";
+  TableText csv(frontier_table());
   for (const SceneStudy& s : studies) {
-    for (std::size_t k = 0; k < s.verdicts.size(); ++k) {
-      text += verdict_row(s, s.verdicts[k], k + 1 == s.verdicts.size()) + "\n";
-    }
+    for (std::size_t k = 0; k < s.verdicts.size(); ++k)
+      csv.add(verdict_row(s, s.verdicts[k], k + 1 == s.verdicts.size()));
   }
-  return text;
+  return csv_comments(comments) + csv.text();
 }
 
 }  // namespace debrisbox

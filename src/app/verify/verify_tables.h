@@ -11,6 +11,7 @@
 //   scene, variant, dt_s, dt_factor, kn_factor, exit_status, cpu_time_s, speedup, largest_error_seed,
 //   largest_error_seed_quantity, largest_error_perturbation, largest_error_perturbation_quantity,
 //   chaos_excess, chaos_bound, energy_residual, max_overlap_ratio, within, strictly_within, message.
+// Numbers are %.9g, a NaN an empty cell, an infinity "inf" (io/table_writer.h).
 #pragma once
 
 #include <string>
@@ -25,8 +26,5 @@ std::vector<std::string> variant_columns(const std::vector<SceneStudy>& studies)
 
 std::string scenes_csv(const std::vector<std::string>& comments, const std::vector<SceneStudy>& studies);
 std::string frontier_csv(const std::vector<std::string>& comments, const std::vector<SceneStudy>& studies);
-
-// A number as a table cell: %.9g, empty for NaN, "inf" for +infinity.
-std::string table_number(double v);
 
 }  // namespace debrisbox

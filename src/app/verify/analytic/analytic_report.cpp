@@ -6,9 +6,9 @@
 #include <ostream>
 #include <stdexcept>
 
-#include "app/sweep/sweep_table.h"
 #include "common/format.h"
 #include "io/atomic_file.h"
+#include "io/table_writer.h"
 #include "version.h"
 
 namespace debrisbox {
@@ -17,8 +17,6 @@ namespace {
 
 using gnuplot::number;
 using gnuplot::quote;
-
-std::string csv_number(double v) { return std::isfinite(v) ? format_double(v, "%.9g") : std::string("nan"); }
 
 std::string provenance(const std::string& what) {
   return "# debrisbox " + std::string(kVersion) + ", debrisbox verify: " + what + "\n";
@@ -46,13 +44,14 @@ std::string analytic_csv(const std::vector<AnalyticResult>& results) {
        "step, s\n";
   s += "# expected: the closed form's value; measured: the simulation's (SI units of the quantity); error: "
        "|measured - expected| / |expected|; wall_time_s: wall time of the case's run (shared by its quantities)\n";
-  s += "case,quantity,closed_form,dt_ratio,dt_s,expected,measured,error,wall_time_s\n";
+  TableText csv(TableWriter({text_column("case"), text_column("quantity"), text_column("closed_form"),
+                             number_column("dt_ratio", "1", "%.9g"), number_column("dt_s", "s", "%.9g"),
+                             number_column("expected", "", "%.9g"), number_column("measured", "", "%.9g"),
+                             number_column("error", "1", "%.9g"), number_column("wall_time_s", "s", "%.9g")}));
   for (const AnalyticResult& r : results) {
-    s += csv_cell(r.case_name) + "," + csv_cell(r.quantity) + "," + csv_cell(r.closed_form) + "," + csv_number(r.dt_ratio) +
-         "," + csv_number(r.dt) + "," + csv_number(r.expected) + "," + csv_number(r.measured) + "," + csv_number(r.error) +
-         "," + csv_number(r.wall_s) + "\n";
+    csv.add({r.case_name, r.quantity, r.closed_form, r.dt_ratio, r.dt, r.expected, r.measured, r.error, r.wall_s});
   }
-  return s;
+  return s + csv.text();
 }
 
 std::string analytic_order_csv(const std::vector<ObservedOrder>& orders) {
@@ -62,13 +61,11 @@ std::string analytic_order_csv(const std::vector<ObservedOrder>& orders) {
        "the dashpots, Coulomb slip and drag shape (they use v(t - dt/2)), 0 where every force is constant and the "
        "step is exact at any dt (no order exists)\n";
   s += "# note: what the errors do across the ratios when the expected order alone does not say it\n";
-  s += "quantity,expected_order,observed_order,points_used,points_at_rounding_level,note\n";
-  for (const ObservedOrder& o : orders) {
-    s += csv_cell(o.quantity) + "," + std::to_string(o.expected_order) + "," +
-         (std::isfinite(o.order) ? format_double(o.order, "%.4f") : std::string()) + "," + std::to_string(o.points) + "," +
-         std::to_string(o.rounding) + "," + csv_cell(o.note) + "\n";
-  }
-  return s;
+  TableText csv(TableWriter({text_column("quantity"), integer_column("expected_order"),
+                             number_column("observed_order", "1", "%.4f"), integer_column("points_used"),
+                             integer_column("points_at_rounding_level"), text_column("note")}));
+  for (const ObservedOrder& o : orders) csv.add({o.quantity, o.expected_order, o.order, o.points, o.rounding, o.note});
+  return s + csv.text();
 }
 
 std::string analytic_error_plot(const std::vector<AnalyticResult>& results) {

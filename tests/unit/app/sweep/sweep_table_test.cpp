@@ -41,12 +41,6 @@ TEST(SweepTable, TheFirstErrorLineIsWhatARowSays) {
   EXPECT_EQ(first_error_line("error: " + std::string(400, 'x')).size(), 300u);
 }
 
-TEST(SweepTable, CellsAreQuotedOnlyWhenTheyMustBe) {
-  EXPECT_EQ(csv_cell("0.3"), "0.3");
-  EXPECT_EQ(csv_cell("[0,-9.81]"), "\"[0,-9.81]\"");
-  EXPECT_EQ(csv_cell("say \"hi\""), "\"say \"\"hi\"\"\"");
-}
-
 TEST(SweepTable, OneRowPerRunWithTheUnionOfTheHeadlines) {
   const std::vector<SweepParameter> params = parse_sweep_parameters({"/gravity=[0,-9.81],[0,-5]"});
   const std::vector<SweepRun> runs = sweep_runs(params, 1);
