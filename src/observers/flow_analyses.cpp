@@ -1,7 +1,6 @@
 #include "observers/flow_analyses.h"
 
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 #include "analysis/deposit.h"
@@ -19,6 +18,64 @@ namespace {
 // The paper's deposit (section 5, Fig. 25), printed beside ours.
 constexpr double kPaperDepositLength = 86.8, kPaperDepositThickness = 10.7;
 
+// The columns of the analyses' files (README, "Analyses"). mean_velocity.csv: with a plain, the head sample too.
+TableWriter mean_velocity_table(bool head_sample) {
+  std::vector<TableColumn> c = {number_column("time_s", "s", "%.6f"),
+                                number_column("mean_speed_m_per_s", "m/s", "%.9g"),
+                                number_column("mean_flow_velocity_m_per_s", "m/s", "%.9g")};
+  if (head_sample) {
+    c.push_back(integer_column("head_sample_count"));
+    c.push_back(number_column("head_sample_mean_velocity_m_per_s", "m/s", "%.9g"));
+  }
+  return TableWriter(std::move(c));
+}
+
+TableWriter flow_metrics_table() {
+  return TableWriter({number_column("time_s", "s", "%.6f"), integer_column("isolated"),
+                      number_column("isolated_fraction", "1", "%.6g"),
+                      number_column("max_height_above_bed_m", "m", "%.6g"),
+                      number_column("velocity_roughness", "1", "%.6g"),
+                      number_column("velocity_deviation_rms_m_per_s", "m/s", "%.6g")});
+}
+
+// velocity_profiles.csv, a row per layer; u_std is NaN for a layer of fewer than two, u_takahashi without a fit.
+TableWriter velocity_profiles_table() {
+  return TableWriter({number_column("time_s", "s", "%.6f"), number_column("s_center_m", "m", "%.6g"),
+                      integer_column("layer"), number_column("z_mid_m", "m", "%.6g"),
+                      number_column("u_mean_m_per_s", "m/s", "%.9g"), integer_column("count"),
+                      number_column("u_std_m_per_s", "m/s", "%.6g"), integer_column("fitted"),
+                      number_column("u_takahashi_m_per_s", "m/s", "%.9g")});
+}
+
+// profile_fits.csv, a row per profile; the fit's numbers are NaN when there is no fit.
+TableWriter profile_fits_table() {
+  return TableWriter(
+      {number_column("time_s", "s", "%.6f"), number_column("s_center_m", "m", "%.6g"),
+       number_column("depth_m", "m", "%.6g"), integer_column("count"),
+       number_column("surface_velocity_m_per_s", "m/s", "%.9g"), number_column("mean_velocity_m_per_s", "m/s", "%.9g"),
+       number_column("mean_to_surface", "1", "%.6g"), number_column("takahashi_residual", "1", "%.6g"),
+       number_column("solid_fraction", "1", "%.6g"), number_column("takahashi_depth_m", "m", "%.6g"),
+       number_column("r_squared", "1", "%.6g"), integer_column("fitted_layers"), integer_column("min_layer_count"),
+       integer_column("flyers"), number_column("max_top_m", "m", "%.6g")});
+}
+
+TableWriter field_table() {
+  return TableWriter({integer_column("id"), number_column("x_m", "m", "%.6f"), number_column("y_m", "m", "%.6f"),
+                      number_column("vx_m_per_s", "m/s", "%.6f"), number_column("vy_m_per_s", "m/s", "%.6f"),
+                      number_column("radius_m", "m", "%.4f")});
+}
+
+TableWriter passes_by_radius_table() {
+  return TableWriter({number_column("radius_lo_m", "m", "%.4f"), number_column("radius_hi_m", "m", "%.4f"),
+                      integer_column("count"), number_column("mean_passes", "1", "%.6g")});
+}
+
+// head_radii.csv: a rank beyond the shorter list (fewer mobile particles at one time) leaves its cell empty.
+TableWriter head_radii_table() {
+  return TableWriter({integer_column("rank"), number_column("radius_initial_m", "m", "%.4f"),
+                      number_column("radius_final_m", "m", "%.4f")});
+}
+
 }  // namespace
 
 FlowAnalyses::FlowAnalyses(const Scene& scene, ParticleState reference, std::filesystem::path dir,
@@ -28,19 +85,13 @@ FlowAnalyses::FlowAnalyses(const Scene& scene, ParticleState reference, std::fil
       dt_(scene.time.dt),
       density_(scene.density),
       dir_(std::move(dir)),
-      head_("# " + provenance + "\n"),
+      head_(csv_comments({provenance})),
       reference_(std::move(reference)),
-      overturn_(settings_.head_count) {
-  mean_csv_ = "time_s,mean_speed_m_per_s,mean_flow_velocity_m_per_s";
-  if (settings_.plain_start) mean_csv_ += ",head_sample_count,head_sample_mean_velocity_m_per_s";
-  mean_csv_ += "\n";
-  metrics_csv_ = "time_s,isolated,isolated_fraction,max_height_above_bed_m,velocity_roughness,"
-                 "velocity_deviation_rms_m_per_s\n";
-  profiles_csv_ = "time_s,s_center_m,layer,z_mid_m,u_mean_m_per_s,count,u_std_m_per_s,fitted,u_takahashi_m_per_s\n";
-  fits_csv_ = "time_s,s_center_m,depth_m,count,surface_velocity_m_per_s,mean_velocity_m_per_s,mean_to_surface,"
-              "takahashi_residual,solid_fraction,takahashi_depth_m,r_squared,fitted_layers,min_layer_count,flyers,"
-              "max_top_m\n";
-}
+      mean_csv_(mean_velocity_table(settings_.plain_start.has_value())),
+      metrics_csv_(flow_metrics_table()),
+      profiles_csv_(velocity_profiles_table()),
+      fits_csv_(profile_fits_table()),
+      overturn_(settings_.head_count) {}
 
 bool FlowAnalyses::due(const std::vector<double>& times, std::size_t next, double t) const {
   return next < times.size() && t >= times[next] - 0.5 * dt_;
@@ -75,27 +126,22 @@ void FlowAnalyses::on_row(const Simulation& sim) {
     ++mobile;
   }
   const double mean_u = mean_flow_velocity(s, d);
-  char line[256];
-  std::snprintf(line, sizeof line, "%.6f,%.9g,%.9g", t, mobile ? speed / mobile : 0.0, mean_u);
-  mean_csv_ += line;
+  std::vector<TableCell> mean_row = {t, mobile ? speed / mobile : 0.0, mean_u};
   double deposit_velocity = mean_u;
   std::vector<int> head;  // the head sample, when there is a plain (also the profiles' section)
   if (settings_.plain_start) {
     head = head_sample(s, d, *settings_.plain_start);
     const double head_u = head.empty() ? 0.0 : mean_flow_velocity(s, d, head);
-    std::snprintf(line, sizeof line, ",%zu,%.9g", head.size(), head_u);
-    mean_csv_ += line;
+    mean_row.insert(mean_row.end(), {head.size(), head_u});
     // The deposition is judged on the head sample once it exists (paper Fig. 24).
     if (!head.empty()) deposit_velocity = head_u;
   }
-  mean_csv_ += "\n";
+  mean_csv_.add(mean_row);
   last_mean_velocity_ = deposit_velocity;
 
   const Scattering sc = measure_scattering(s, bed_);
   const VelocityRoughness vr = measure_velocity_roughness(s);
-  std::snprintf(line, sizeof line, "%.6f,%d,%.6g,%.6g,%.6g,%.6g\n", t, sc.isolated, sc.isolated_fraction,
-                sc.max_height, vr.roughness, vr.rms_deviation);
-  metrics_csv_ += line;
+  metrics_csv_.add({t, sc.isolated, sc.isolated_fraction, sc.max_height, vr.roughness, vr.rms_deviation});
   max_isolated_ = std::max<std::int64_t>(max_isolated_, sc.isolated);
   max_height_ = std::max(max_height_, sc.max_height);
   // Averaged only while the flow moves (>= 1 m/s): at rest the ratio is noise over nothing.
@@ -122,12 +168,7 @@ void FlowAnalyses::on_row(const Simulation& sim) {
 
 namespace {
 
-// A number for a CSV cell: empty when not a number (no fit, no spread), which CsvTable reads back as NaN.
-std::string csv_number(double v, const char* printf_format) {
-  return std::isfinite(v) ? format_double(v, printf_format) : std::string();
-}
-
-// The same for the summary: null.
+// A number for the summary: null when it is not one (no fit, no spread), as the CSVs leave its cell empty.
 nlohmann::json json_number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 
 }  // namespace
@@ -147,20 +188,14 @@ void FlowAnalyses::record_profile(const Simulation& sim, const std::vector<int>*
                                        settings_.profile_min_layer_count);
   p.time = sim.time();
   const TakahashiFit& fit = p.fit;
-  char line[320];
   for (std::size_t k = 0; k < p.layers.size(); ++k) {
     const Layer& l = p.layers[k];
     const double u_fit = fit.surface_velocity * takahashi_shape(l.z_mid / fit.depth);  // NaN without a fit
-    std::snprintf(line, sizeof line, "%.6f,%.6g,%zu,%.6g,%.9g,%d,%s,%d,%s\n", p.time, center, k, l.z_mid, l.u_mean,
-                  l.count, csv_number(l.u_std, "%.6g").c_str(), l.fitted ? 1 : 0, csv_number(u_fit, "%.9g").c_str());
-    profiles_csv_ += line;
+    profiles_csv_.add({p.time, center, k, l.z_mid, l.u_mean, l.count, l.u_std, l.fitted, u_fit});
   }
-  std::snprintf(line, sizeof line, "%.6f,%.6g,%.6g,%d,%s,%.9g,%s,%s,%.6g,%s,%s,%d,%d,%d,%.6g\n", p.time, center,
-                p.depth, p.count, csv_number(fit.surface_velocity, "%.9g").c_str(), p.mean_velocity,
-                csv_number(p.mean_to_surface, "%.6g").c_str(), csv_number(fit.residual, "%.6g").c_str(),
-                p.solid_fraction, csv_number(fit.depth, "%.6g").c_str(), csv_number(fit.r_squared, "%.6g").c_str(),
-                p.fitted_layers, p.min_layer_count, p.flyers, p.max_top);
-  fits_csv_ += line;
+  fits_csv_.add({p.time, center, p.depth, p.count, fit.surface_velocity, p.mean_velocity, p.mean_to_surface,
+                 fit.residual, p.solid_fraction, fit.depth, fit.r_squared, p.fitted_layers, p.min_layer_count, p.flyers,
+                 p.max_top});
   profiles_.push_back({{"time", p.time}, {"depth_m", p.depth}, {"surface_velocity_m_per_s", json_number(fit.surface_velocity)},
                        {"takahashi_depth_m", json_number(fit.depth)}, {"r_squared", json_number(fit.r_squared)},
                        {"mean_to_surface", json_number(p.mean_to_surface)}, {"takahashi_residual", json_number(fit.residual)},
@@ -170,24 +205,20 @@ void FlowAnalyses::record_profile(const Simulation& sim, const std::vector<int>*
 
 void FlowAnalyses::record_field(const Simulation& sim) {
   const ParticleState& s = sim.state();
-  std::string csv = "id,x_m,y_m,vx_m_per_s,vy_m_per_s,radius_m\n";
-  char line[192];
+  TableText csv(field_table());
   for (std::size_t i = 0; i < s.size(); ++i) {
-    if (!s.alive[i]) continue;
-    std::snprintf(line, sizeof line, "%zu,%.6f,%.6f,%.6f,%.6f,%.4f\n", i, s.x[i], s.y[i], s.vx[i], s.vy[i],
-                  s.radius[i]);
-    csv += line;
+    if (s.alive[i]) csv.add({i, s.x[i], s.y[i], s.vx[i], s.vy[i], s.radius[i]});
   }
-  fields_.emplace_back(sim.time(), std::move(csv));
+  fields_.emplace_back(sim.time(), csv.text());
 }
 
 void FlowAnalyses::write_files(const Simulation& sim, Stage stage) {
-  write_file_atomically(dir_ / "mean_velocity.csv", head_ + mean_csv_);
-  write_file_atomically(dir_ / "flow_metrics.csv", head_ + metrics_csv_);
+  write_file_atomically(dir_ / "mean_velocity.csv", head_ + mean_csv_.text());
+  write_file_atomically(dir_ / "flow_metrics.csv", head_ + metrics_csv_.text());
   write_file_atomically(dir_ / "head_overturn.csv", head_ + overturn_.csv());
   if (!settings_.profile_times.empty()) {
-    write_file_atomically(dir_ / "velocity_profiles.csv", head_ + profiles_csv_);
-    write_file_atomically(dir_ / "profile_fits.csv", head_ + fits_csv_);
+    write_file_atomically(dir_ / "velocity_profiles.csv", head_ + profiles_csv_.text());
+    write_file_atomically(dir_ / "profile_fits.csv", head_ + fits_csv_.text());
   }
   for (const auto& [t, csv] : fields_) {
     write_file_atomically(dir_ / "fields" / ("t" + format_double(t, "%.6g") + ".csv"), head_ + csv);
@@ -199,23 +230,21 @@ void FlowAnalyses::write_files(const Simulation& sim, Stage stage) {
 void FlowAnalyses::write_segregation(const Simulation& sim) const {
   const Vec2d d = settings_.flow_direction;
   const ParticleState& now = sim.state();
-  std::string passes_csv = head_ + "radius_lo_m,radius_hi_m,count,mean_passes\n";
-  char line[192];
+  TableText passes(passes_by_radius_table());
   for (const RadiusClassPasses& c : passes_by_radius(reference_, now, d, settings_.radius_class_width)) {
-    std::snprintf(line, sizeof line, "%.4f,%.4f,%d,%.6g\n", c.r_lo, c.r_hi, c.count, c.mean_passes);
-    passes_csv += line;
+    passes.add({c.r_lo, c.r_hi, c.count, c.mean_passes});
   }
-  write_file_atomically(dir_ / "passes_by_radius.csv", passes_csv);
+  write_file_atomically(dir_ / "passes_by_radius.csv", head_ + passes.text());
   const HeadRadii before = head_radii(reference_, d, settings_.head_count);
   const HeadRadii after = head_radii(now, d, settings_.head_count);
-  std::string ranks_csv = head_ + "rank,radius_initial_m,radius_final_m\n";
+  const auto radius = [](const HeadRadii& h, std::size_t k) {
+    return k < h.radius.size() ? TableCell(h.radius[k]) : TableCell();
+  };
+  TableText ranks(head_radii_table());
   for (std::size_t k = 0; k < std::max(before.rank.size(), after.rank.size()); ++k) {
-    std::snprintf(line, sizeof line, "%zu,%s,%s\n", k + 1,
-                  k < before.radius.size() ? format_double(before.radius[k], "%.4f").c_str() : "",
-                  k < after.radius.size() ? format_double(after.radius[k], "%.4f").c_str() : "");
-    ranks_csv += line;
+    ranks.add({k + 1, radius(before, k), radius(after, k)});
   }
-  write_file_atomically(dir_ / "head_radii.csv", ranks_csv);
+  write_file_atomically(dir_ / "head_radii.csv", head_ + ranks.text());
 }
 
 void FlowAnalyses::summarise(const Simulation& sim, nlohmann::json& summary, nlohmann::json&) const {
@@ -275,7 +304,7 @@ void FlowAnalyses::save(BinaryWriter& out) const {
   save_particles(out, reference_);
   out.u64(next_profile_);
   out.u64(next_field_);
-  for (const std::string* csv : {&mean_csv_, &metrics_csv_, &profiles_csv_, &fits_csv_}) out.str(*csv);
+  for (const TableText* csv : {&mean_csv_, &metrics_csv_, &profiles_csv_, &fits_csv_}) out.str(csv->text());
   out.u64(fields_.size());
   for (const auto& [t, csv] : fields_) {
     out.f64(t);
@@ -293,7 +322,7 @@ void FlowAnalyses::restore(BinaryReader& in) {
   reference_ = restore_particles(in, density_);
   next_profile_ = in.u64();
   next_field_ = in.u64();
-  for (std::string* csv : {&mean_csv_, &metrics_csv_, &profiles_csv_, &fits_csv_}) *csv = in.str();
+  for (TableText* csv : {&mean_csv_, &metrics_csv_, &profiles_csv_, &fits_csv_}) csv->restore(in.str());
   const std::uint64_t fields = in.u64();
   if (fields > in.remaining() / 16) throw std::runtime_error("analyses: corrupt field count");
   fields_.resize(static_cast<std::size_t>(fields));

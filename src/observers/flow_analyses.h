@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "analysis/velocity_profile.h"
+#include "io/table_writer.h"
 #include "model/bed_geometry.h"
 #include "observers/head_overturn_series.h"
 #include "observers/observer.h"
@@ -53,7 +54,7 @@ class FlowAnalyses : public Observer {
   // State: what save() and restore() carry.
   ParticleState reference_;
   std::uint64_t next_profile_ = 0, next_field_ = 0;
-  std::string mean_csv_, metrics_csv_, profiles_csv_, fits_csv_;
+  TableText mean_csv_, metrics_csv_, profiles_csv_, fits_csv_;
   std::vector<std::pair<double, std::string>> fields_;  // time, CSV text
   nlohmann::json profiles_ = nlohmann::json::array();   // the fits' headline numbers, for the summary
   double roughness_sum_ = 0.0, deviation_sum_ = 0.0;

@@ -1,7 +1,6 @@
 #include "observers/head_overturn_series.h"
 
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 #include "analysis/scattering.h"
@@ -14,12 +13,18 @@ namespace {
 // flow's, so the means leave it out (the same threshold as the velocity roughness's average).
 constexpr double kMovingSpeed = 1.0;  // m/s
 
+// head_overturn.csv's columns: the head at the row's time, then its turnover counts since the start.
+TableWriter head_overturn_table() {
+  return TableWriter({number_column("time_s", "s", "%.6f"), integer_column("head_count"),
+                      number_column("head_velocity_m_per_s", "m/s", "%.9g"),
+                      number_column("forward_rotation", "1", "%.6g"), number_column("shear_rate_per_s", "1/s", "%.6g"),
+                      integer_column("laid_down"), integer_column("lifted"), integer_column("through_down"),
+                      integer_column("through_up")});
+}
+
 }  // namespace
 
-HeadOverturnSeries::HeadOverturnSeries(int head_count)
-    : head_count_(head_count),
-      csv_("time_s,head_count,head_velocity_m_per_s,forward_rotation,shear_rate_per_s,laid_down,lifted,"
-           "through_down,through_up\n") {}
+HeadOverturnSeries::HeadOverturnSeries(int head_count) : head_count_(head_count), csv_(head_overturn_table()) {}
 
 void HeadOverturnSeries::record(double time, const ParticleState& state, const Bed& bed, Vec2d d) {
   const std::vector<int> head = head_of_mass(state, d, head_count_, isolated_mask(state, bed));
@@ -43,12 +48,8 @@ void HeadOverturnSeries::record(double time, const ParticleState& state, const B
     rotation_sum_ += rot.forward_rotation;
     shear_sum_ += rot.shear_rate;
   }
-  char line[256];
-  const auto count = [](std::int64_t n) { return static_cast<long long>(n); };
-  std::snprintf(line, sizeof line, "%.6f,%d,%.9g,%.6g,%.6g,%lld,%lld,%lld,%lld\n", time, rot.count, rot.mean_velocity,
-                rot.forward_rotation, rot.shear_rate, count(turnover_.laid_down), count(turnover_.lifted),
-                count(turnover_.through_down), count(turnover_.through_up));
-  csv_ += line;
+  csv_.add({time, rot.count, rot.mean_velocity, rot.forward_rotation, rot.shear_rate, turnover_.laid_down,
+            turnover_.lifted, turnover_.through_down, turnover_.through_up});
 }
 
 nlohmann::json HeadOverturnSeries::summary() const {
@@ -68,7 +69,7 @@ nlohmann::json HeadOverturnSeries::summary() const {
 }
 
 void HeadOverturnSeries::save(BinaryWriter& out) const {
-  out.str(csv_);
+  out.str(csv_.text());
   out.vec(zones_.entered);
   out.vec(zones_.last);
   for (std::int64_t v : {turnover_.laid_down, turnover_.lifted, turnover_.through_down, turnover_.through_up,
@@ -79,7 +80,7 @@ void HeadOverturnSeries::save(BinaryWriter& out) const {
 }
 
 void HeadOverturnSeries::restore(BinaryReader& in) {
-  csv_ = in.str();
+  csv_.restore(in.str());
   zones_.entered = in.vec<std::uint8_t>();
   zones_.last = in.vec<std::uint8_t>();
   if (zones_.entered.size() != zones_.last.size()) throw std::runtime_error("analyses: inconsistent head zones");

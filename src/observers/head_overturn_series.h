@@ -11,6 +11,7 @@
 
 #include "analysis/head_overturn.h"
 #include "io/binary_stream.h"
+#include "io/table_writer.h"
 #include "model/bed_geometry.h"
 #include "model/particle_state.h"
 
@@ -25,7 +26,7 @@ class HeadOverturnSeries {
   void record(double time, const ParticleState& state, const Bed& bed, Vec2d d);
 
   // head_overturn.csv without its provenance line: the header and one row per recorded time.
-  const std::string& csv() const { return csv_; }
+  const std::string& csv() const { return csv_.text(); }
   // analysis.head_overturn of summary.json.
   nlohmann::json summary() const;
 
@@ -34,7 +35,7 @@ class HeadOverturnSeries {
 
  private:
   int head_count_;
-  std::string csv_;
+  TableText csv_;
   HeadZones zones_;        // empty until the first row
   HeadTurnover turnover_;  // since the start
   // Rows whose head moves at 1 m/s or more, and the sums over them.

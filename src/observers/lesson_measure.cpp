@@ -2,29 +2,36 @@
 
 #include <stdexcept>
 
-#include "common/format.h"
 #include "io/atomic_file.h"
+#include "io/table_writer.h"
 
 namespace debrisbox {
 
+namespace {
+
+// The measure names the columns, their units in the names; every value is a number.
+TableWriter lesson_table(const std::vector<std::string>& names) {
+  std::vector<TableColumn> columns;
+  for (const std::string& name : names) columns.push_back(number_column(name, "", "%.9g"));
+  return TableWriter(std::move(columns));
+}
+
+}  // namespace
+
 LessonMeasure::LessonMeasure(const Scene& scene, std::filesystem::path out_dir, std::string provenance,
-                             std::vector<std::string> columns)
-    : scene_(scene), out_dir_(std::move(out_dir)), provenance_(std::move(provenance)), columns_(std::move(columns)) {}
+                             const std::vector<std::string>& columns)
+    : scene_(scene), out_dir_(std::move(out_dir)), provenance_(std::move(provenance)), table_(lesson_table(columns)) {}
 
 void LessonMeasure::add_row(const std::vector<double>& values) {
-  if (values.size() != columns_.size()) throw std::logic_error("lesson.csv: a row of the wrong width");
+  // Refused here rather than when the file is written, so that the error points at the measure's step.
+  if (values.size() != table_.columns().size()) throw std::logic_error("lesson.csv: a row of the wrong width");
   rows_.push_back(values);
 }
 
 void LessonMeasure::write_files(const Simulation&, Stage) {
-  std::string csv = "# " + provenance_ + "\n";
-  for (std::size_t c = 0; c < columns_.size(); ++c) csv += (c ? "," : "") + columns_[c];
-  csv += "\n";
-  for (const std::vector<double>& row : rows_) {
-    for (std::size_t c = 0; c < row.size(); ++c) csv += (c ? "," : "") + format_double(row[c], "%.9g");
-    csv += "\n";
-  }
-  write_file_atomically(out_dir_ / "lesson.csv", csv);
+  TableText csv(table_);
+  for (const std::vector<double>& row : rows_) csv.add(std::vector<TableCell>(row.begin(), row.end()));
+  write_file_atomically(out_dir_ / "lesson.csv", csv_comments({provenance_}) + csv.text());
 }
 
 void LessonMeasure::summarise(const Simulation& sim, nlohmann::json& summary, nlohmann::json&) const {

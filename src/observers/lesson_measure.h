@@ -11,11 +11,11 @@
 #pragma once
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
+#include "io/table_writer.h"
 #include "observers/observer.h"
 #include "scene/scene.h"
 
@@ -25,7 +25,7 @@ class LessonMeasure : public Observer {
  public:
   // `columns`: lesson.csv's header, SI units in the names (time_s, height_m, ...).
   LessonMeasure(const Scene& scene, std::filesystem::path out_dir, std::string provenance,
-                std::vector<std::string> columns);
+                const std::vector<std::string>& columns);
 
   std::string name() const final { return "lesson"; }
   void write_files(const Simulation&, Stage) final;
@@ -53,7 +53,7 @@ class LessonMeasure : public Observer {
   const Scene& scene_;
   std::filesystem::path out_dir_;
   std::string provenance_;
-  std::vector<std::string> columns_;
+  TableWriter table_;
   std::vector<std::vector<double>> rows_;
 };
 

@@ -1,11 +1,11 @@
 #include "observers/series.h"
 
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
 #include "io/atomic_file.h"
+#include "io/table_writer.h"
 
 namespace debrisbox {
 
@@ -41,28 +41,48 @@ SeriesRow measure_series_row(const Simulation& sim, Vec2d dir) {
 Series::Series(std::filesystem::path file, std::string provenance, Vec2d front_direction)
     : file_(std::move(file)), provenance_(std::move(provenance)), front_direction_(front_direction) {}
 
-std::string Series::header() {
-  return "time_s,kinetic_energy_J_per_m,mean_speed_m_per_s,max_speed_m_per_s,front_m,contacts,"
-         "max_overlap_ratio,alive,elastic_energy_J_per_m,gravity_work_J_per_m,normal_damping_J_per_m,"
-         "tangential_damping_J_per_m,friction_J_per_m,drag_J_per_m,global_damping_J_per_m,"
-         "rolling_resistance_J_per_m,removed_J_per_m,"
-         "energy_residual_J_per_m";
+namespace {
+
+// series.csv's columns: the bulk numbers, then the energy ledger since the run's start (sim/energy_ledger.h).
+const TableWriter& series_table() {
+  static const TableWriter table({
+      number_column("time_s", "s", "%.6f"),
+      number_column("kinetic_energy_J_per_m", "J/m", "%.9g"),
+      number_column("mean_speed_m_per_s", "m/s", "%.9g"),
+      number_column("max_speed_m_per_s", "m/s", "%.9g"),
+      number_column("front_m", "m", "%.9g"),
+      integer_column("contacts"),
+      number_column("max_overlap_ratio", "1", "%.6g"),
+      integer_column("alive"),
+      number_column("elastic_energy_J_per_m", "J/m", "%.9g"),
+      number_column("gravity_work_J_per_m", "J/m", "%.9g"),
+      number_column("normal_damping_J_per_m", "J/m", "%.9g"),
+      number_column("tangential_damping_J_per_m", "J/m", "%.9g"),
+      number_column("friction_J_per_m", "J/m", "%.9g"),
+      number_column("drag_J_per_m", "J/m", "%.9g"),
+      number_column("global_damping_J_per_m", "J/m", "%.9g"),
+      number_column("rolling_resistance_J_per_m", "J/m", "%.9g"),
+      number_column("removed_J_per_m", "J/m", "%.9g"),
+      number_column("energy_residual_J_per_m", "J/m", "%.6g"),
+  });
+  return table;
 }
 
+}  // namespace
+
+std::string Series::header() { return series_table().header(); }
+
 void Series::add(const SeriesRow& r) {
-  char buf[512];
   const EnergyLedger& l = r.ledger;
-  std::snprintf(buf, sizeof buf, "%.6f,%.9g,%.9g,%.9g,%.9g,%lld,%.6g,%lld,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g",
-                r.time, r.kinetic_energy, r.mean_speed, r.max_speed, r.front, static_cast<long long>(r.contacts),
-                r.max_overlap_ratio, static_cast<long long>(r.alive), r.elastic_energy, l.gravity_work,
-                l.normal_damping, l.tangential_damping, l.friction, l.drag, l.global_damping, l.rolling_resistance, l.removed,
-                r.energy_residual());
-  lines_.emplace_back(buf);
+  lines_.push_back(
+      series_table().row({r.time, r.kinetic_energy, r.mean_speed, r.max_speed, r.front, r.contacts, r.max_overlap_ratio,
+                          r.alive, r.elastic_energy, l.gravity_work, l.normal_damping, l.tangential_damping, l.friction,
+                          l.drag, l.global_damping, l.rolling_resistance, l.removed, r.energy_residual()}));
   last_ = r;
 }
 
 std::string Series::csv() const {
-  std::string out = "# " + provenance_ + "\n" + header() + "\n";
+  std::string out = csv_comments({provenance_}) + header() + "\n";
   for (const std::string& l : lines_) out += l + "\n";
   return out;
 }

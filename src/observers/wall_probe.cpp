@@ -1,17 +1,48 @@
 #include "observers/wall_probe.h"
 
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 #include "io/atomic_file.h"
+#include "io/table_writer.h"
 
 namespace debrisbox {
 
-WallProbe::WallProbe(const Scene& scene, const Simulation& sim, std::size_t wall, Vec2d push,
-                     std::filesystem::path dir, std::string provenance)
-    : dir_(std::move(dir)), name_(scene.walls[wall].name) {
-  head_ = "# " + provenance + ", wall " + name_ + "\n";
+namespace {
+
+// wall_<name>.csv: every output interval, the total over the wall's elements.
+TableWriter wall_totals_table() {
+  return TableWriter({number_column("time_s", "s", "%.6f"), number_column("normal_force_mean_N_per_m", "N/m", "%.9g"),
+                      number_column("normal_force_peak_N_per_m", "N/m", "%.9g"),
+                      number_column("moment_mean_Nm_per_m", "N m/m", "%.9g"),
+                      number_column("moment_peak_Nm_per_m", "N m/m", "%.9g")});
+}
+
+// wall_<name>_elements.csv: every output interval, a row per element (its middle, its mean force).
+TableWriter wall_elements_table() {
+  return TableWriter({number_column("time_s", "s", "%.6f"), integer_column("element"),
+                      number_column("x_m", "m", "%.6g"), number_column("y_m", "m", "%.6g"),
+                      number_column("fx_mean_N_per_m", "N/m", "%.9g"), number_column("fy_mean_N_per_m", "N/m", "%.9g"),
+                      number_column("normal_mean_N_per_m", "N/m", "%.9g")});
+}
+
+// wall_<name>_runup.csv: the band on the loaded face (observe_runup).
+TableWriter wall_runup_table() {
+  return TableWriter({number_column("time_s", "s", "%.6f"), integer_column("band_count"),
+                      number_column("max_runup_m", "m", "%.6g"),
+                      number_column("mean_along_wall_velocity_m_per_s", "m/s", "%.6g")});
+}
+
+}  // namespace
+
+WallProbe::WallProbe(const Scene& scene, const Simulation& sim, std::size_t wall, Vec2d push, std::filesystem::path dir,
+                     std::string provenance)
+    : dir_(std::move(dir)),
+      name_(scene.walls[wall].name),
+      totals_csv_(wall_totals_table()),
+      elements_csv_(wall_elements_table()),
+      runup_csv_(wall_runup_table()) {
+  head_ = csv_comments({provenance + ", wall " + name_});
   const std::vector<WallSegment>& segs = sim.segments();
   for (std::size_t k = 0; k < segs.size(); ++k) {
     if (static_cast<std::size_t>(segs[k].wall) != wall) continue;
@@ -33,10 +64,6 @@ WallProbe::WallProbe(const Scene& scene, const Simulation& sim, std::size_t wall
   sum_fx_.assign(segments_.size(), 0.0);
   sum_fy_.assign(segments_.size(), 0.0);
   summary_.wall = name_;
-  totals_csv_ = "time_s,normal_force_mean_N_per_m,normal_force_peak_N_per_m,moment_mean_Nm_per_m,"
-                "moment_peak_Nm_per_m\n";
-  runup_csv_ = "time_s,band_count,max_runup_m,mean_along_wall_velocity_m_per_s\n";
-  elements_csv_ = "time_s,element,x_m,y_m,fx_mean_N_per_m,fy_mean_N_per_m,normal_mean_N_per_m\n";
   if (scene.analysis) estimate_ = std::make_unique<WallLoadEstimate>(scene, base_, normal_);
 }
 
@@ -79,15 +106,10 @@ void WallProbe::accumulate(const Simulation& sim) {
 
 void WallProbe::row(double time) {
   const double n = steps_ > 0 ? static_cast<double>(steps_) : 1.0;
-  char line[256];
-  std::snprintf(line, sizeof line, "%.6f,%.9g,%.9g,%.9g,%.9g\n", time, sum_normal_ / n, max_normal_, sum_moment_ / n,
-                max_moment_);
-  totals_csv_ += line;
+  totals_csv_.add({time, sum_normal_ / n, max_normal_, sum_moment_ / n, max_moment_});
   for (std::size_t e = 0; e < segments_.size(); ++e) {
     const double fx = sum_fx_[e] / n, fy = sum_fy_[e] / n;
-    std::snprintf(line, sizeof line, "%.6f,%zu,%.6g,%.6g,%.9g,%.9g,%.9g\n", time, e, mid_x_[e], mid_y_[e], fx, fy,
-                  fx * normal_.x + fy * normal_.y);
-    elements_csv_ += line;
+    elements_csv_.add({time, e, mid_x_[e], mid_y_[e], fx, fy, fx * normal_.x + fy * normal_.y});
     sum_fx_[e] = sum_fy_[e] = 0.0;
   }
   sum_normal_ = sum_moment_ = max_normal_ = max_moment_ = 0.0;
@@ -120,9 +142,7 @@ void WallProbe::observe_runup(const ParticleState& s, double time) {
     v_along += s.vx[i] * dirx + s.vy[i] * diry;
   }
   const double v = count ? v_along / count : 0.0;
-  char line[128];
-  std::snprintf(line, sizeof line, "%.6f,%d,%.6g,%.6g\n", time, count, top, v);
-  runup_csv_ += line;
+  runup_csv_.add({time, count, top, v});
   if (top > summary_.max_runup) {
     summary_.max_runup = top;
     summary_.max_runup_time = time;
@@ -144,9 +164,9 @@ WallProbeSummary WallProbe::summary() const {
 }
 
 void WallProbe::write_files(const Simulation&, Stage) {
-  write_file_atomically(dir_ / ("wall_" + name_ + ".csv"), head_ + totals_csv_);
-  write_file_atomically(dir_ / ("wall_" + name_ + "_elements.csv"), head_ + elements_csv_);
-  write_file_atomically(dir_ / ("wall_" + name_ + "_runup.csv"), head_ + runup_csv_);
+  write_file_atomically(dir_ / ("wall_" + name_ + ".csv"), head_ + totals_csv_.text());
+  write_file_atomically(dir_ / ("wall_" + name_ + "_elements.csv"), head_ + elements_csv_.text());
+  write_file_atomically(dir_ / ("wall_" + name_ + "_runup.csv"), head_ + runup_csv_.text());
 }
 
 void WallProbe::summarise(const Simulation&, nlohmann::json& out, nlohmann::json&) const {
@@ -182,7 +202,7 @@ void WallProbe::save(BinaryWriter& out) const {
     out.f64(v);
   }
   out.u8(s.ran_up_and_fell_back ? 1 : 0);
-  for (const std::string* csv : {&totals_csv_, &elements_csv_, &runup_csv_}) out.str(*csv);
+  for (const TableText* csv : {&totals_csv_, &elements_csv_, &runup_csv_}) out.str(csv->text());
   out.u8(estimate_ ? 1 : 0);
   if (estimate_) estimate_->save(out);
 }
@@ -206,7 +226,7 @@ void WallProbe::restore(BinaryReader& in) {
     *v = in.f64();
   }
   s.ran_up_and_fell_back = in.u8() != 0;
-  for (std::string* csv : {&totals_csv_, &elements_csv_, &runup_csv_}) *csv = in.str();
+  for (TableText* csv : {&totals_csv_, &elements_csv_, &runup_csv_}) csv->restore(in.str());
   const bool has_estimate = in.u8() != 0;
   if (has_estimate != static_cast<bool>(estimate_)) throw std::runtime_error("wall " + name_ + ": design estimate mismatch");
   if (estimate_) estimate_->restore(in);

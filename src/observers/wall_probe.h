@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "io/table_writer.h"
 #include "observers/observer.h"
 #include "observers/wall_load_estimate.h"
 #include "scene/scene.h"
@@ -76,7 +77,7 @@ class WallProbe : public Observer {
   std::int64_t steps_after_impact_ = 0;
   double total_normal_after_ = 0.0, total_moment_after_ = 0.0;
   WallProbeSummary summary_;
-  std::string totals_csv_, elements_csv_, runup_csv_;
+  TableText totals_csv_, elements_csv_, runup_csv_;
   std::unique_ptr<WallLoadEstimate> estimate_;  // with the analysis block only
 };
 
