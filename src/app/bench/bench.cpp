@@ -12,6 +12,7 @@
 #include "app/bench/bench_scenes.h"
 #include "app/chain/scene_plan.h"
 #include "io/atomic_file.h"
+#include "io/table_writer.h"
 #include "scene/load_scene.h"
 #include "sim/simulation.h"
 #include "version.h"
@@ -69,6 +70,18 @@ Simulation collapse(const BenchSetup& b, bool water) {
   return Simulation(terms, build_wall_segments(walls), b.settled, 0.0, 0);
 }
 
+// --csv FILE: a provenance line, then a row per case measured.
+std::string bench_csv(const std::vector<BenchResult>& results) {
+  TableText csv(
+      TableWriter({text_column("case"), integer_column("n"), number_column("particle_steps_per_s", "1/s", "%.6g"),
+                   number_column("contacts_per_particle", "1", "%.4g"),
+                   number_column("proxy_moves_per_particle_step", "1", "%.6g"), integer_column("steps")}));
+  for (const BenchResult& r : results) {
+    csv.add({r.name, r.n, r.particle_steps_per_s, r.contacts_per_particle, r.proxy_moves_per_particle_step, r.steps});
+  }
+  return csv_comments({std::string("debrisbox ") + kVersion + " bench"}) + csv.text();
+}
+
 VsLammpsOptions vs_lammps_options(const BenchOptions& o) {
   VsLammpsOptions v;
   v.sizes = o.sizes;
@@ -123,17 +136,7 @@ int bench_command(const BenchOptions& given) {
       report(measure("collapse+water", wet, options.min_seconds, options.steps, 2000));
     }
   }
-  if (!options.csv.empty()) {
-    std::string csv = std::string("# debrisbox ") + kVersion + " bench\ncase,n,particle_steps_per_s,contacts_per_particle,"
-                      "proxy_moves_per_particle_step,steps\n";
-    for (const BenchResult& r : results) {
-      char line[256];
-      std::snprintf(line, sizeof line, "%s,%d,%.6g,%.4g,%.6g,%lld\n", r.name.c_str(), r.n, r.particle_steps_per_s,
-                    r.contacts_per_particle, r.proxy_moves_per_particle_step, static_cast<long long>(r.steps));
-      csv += line;
-    }
-    write_file_atomically(options.csv, csv);
-  }
+  if (!options.csv.empty()) write_file_atomically(options.csv, bench_csv(results));
   return 0;
 }
 

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <limits>
 
-#include "common/format.h"
+#include "io/table_writer.h"
 
 namespace debrisbox {
 
@@ -95,18 +95,19 @@ std::string vs_lammps_table(const std::vector<CaseRow>& rows) {
 
 std::string vs_lammps_csv(const std::vector<CaseRow>& rows, const std::string& debrisbox_version,
                           const std::string& lammps_version) {
-  std::string csv = "# debrisbox " + debrisbox_version + " bench --vs-lammps against LAMMPS (" + lammps_version +
-                    "): loop time of the same exported scene, medians; debrisbox and LAMMPS 1 on one core\n"
-                    "case,n_mobile,n_fixed,steps,repetitions,debrisbox_particle_steps_per_s,"
-                    "lammps_1_rank_particle_steps_per_s,ratio_1_rank,lammps_2_ranks_particle_steps_per_s,"
-                    "ratio_2_ranks\n";
+  TableText csv(TableWriter(
+      {text_column("case"), integer_column("n_mobile"), integer_column("n_fixed"), integer_column("steps"),
+       integer_column("repetitions"), number_column("debrisbox_particle_steps_per_s", "1/s", "%.6g"),
+       number_column("lammps_1_rank_particle_steps_per_s", "1/s", "%.6g"), number_column("ratio_1_rank", "1", "%.4g"),
+       number_column("lammps_2_ranks_particle_steps_per_s", "1/s", "%.6g"),
+       number_column("ratio_2_ranks", "1", "%.4g")}));
   for (const CaseRow& r : rows) {
-    csv += r.name + "," + std::to_string(r.mobile) + "," + std::to_string(r.fixed) + "," + std::to_string(r.steps) +
-           "," + std::to_string(r.repetitions) + "," + format_double(r.debrisbox_rate) + "," +
-           format_double(r.lammps1_rate) + "," + format_double(r.ratio1, "%.4g") + "," +
-           format_double(r.lammps2_rate) + "," + format_double(r.ratio2, "%.4g") + "\n";
+    csv.add({r.name, r.mobile, r.fixed, r.steps, r.repetitions, r.debrisbox_rate, r.lammps1_rate, r.ratio1,
+             r.lammps2_rate, r.ratio2});
   }
-  return csv;
+  return csv_comments({"debrisbox " + debrisbox_version + " bench --vs-lammps against LAMMPS (" + lammps_version +
+                       "): loop time of the same exported scene, medians; debrisbox and LAMMPS 1 on one core"}) +
+         csv.text();
 }
 
 }  // namespace debrisbox

@@ -15,6 +15,7 @@
 #include "common/format.h"
 #include "io/atomic_file.h"
 #include "io/csv_table.h"
+#include "io/table_writer.h"
 #include "plots/plot_figures.h"
 
 namespace debrisbox {
@@ -101,15 +102,16 @@ TimeSpan common_span(const ComparedRun& a, const ComparedRun& b, double every) {
 // compare CSV.
 std::string velocity_table(const ComparedRun& a, const ComparedRun& b, const TimeSpan& span) {
   std::printf("mean flow velocity (m/s), Fig. 12\n");
-  std::string csv = "# debrisbox compare " + a.name + " " + b.name + "\ntime_s,mean_flow_velocity_" + a.name +
-                    ",mean_flow_velocity_" + b.name + ",front_" + a.name + ",front_" + b.name + "\n";
+  TableText csv(
+      TableWriter({number_column("time_s", "s", "%.4f"), number_column("mean_flow_velocity_" + a.name, "m/s", "%.6g"),
+                   number_column("mean_flow_velocity_" + b.name, "m/s", "%.6g"),
+                   number_column("front_" + a.name, "m", "%.6g"), number_column("front_" + b.name, "m", "%.6g")}));
   for (double t = span.t0; t <= span.t1 + 1e-9; t += span.every) {
     const double va = velocity_at(a, t), vb = velocity_at(b, t);
     print_pair("  t = " + format_double(t, "%.2f") + " s", va, vb);
-    csv += format_double(t, "%.4f") + "," + format_double(va, "%.6g") + "," + format_double(vb, "%.6g") + "," +
-           format_double(front_at(a, t), "%.6g") + "," + format_double(front_at(b, t), "%.6g") + "\n";
+    csv.add({t, va, vb, front_at(a, t), front_at(b, t)});
   }
-  return csv;
+  return csv_comments({"debrisbox compare " + a.name + " " + b.name}) + csv.text();
 }
 
 void print_headline_numbers(const ComparedRun& a, const ComparedRun& b, const TimeSpan& span) {

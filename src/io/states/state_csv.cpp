@@ -1,11 +1,12 @@
 #include "io/states/state_csv.h"
 
 #include <array>
-#include <cstdio>
 #include <sstream>
 
+#include "common/format.h"
 #include "common/scene_error.h"
 #include "io/csv_table.h"
+#include "io/table_writer.h"
 
 namespace debrisbox {
 
@@ -91,18 +92,26 @@ std::vector<StateDisk> parse_state_csv(const std::string& text, const std::strin
   return disks;
 }
 
+namespace {
+
+// The columns kStateCsvColumns names, in its order (which the reader does not need).
+const TableWriter& state_table() {
+  static const TableWriter table(
+      {integer_column(kStateCsvColumns[0]), number_column(kStateCsvColumns[1], "m", kExactFormat),
+       number_column(kStateCsvColumns[2], "m", kExactFormat), number_column(kStateCsvColumns[3], "m", kExactFormat),
+       number_column(kStateCsvColumns[4], "m/s", kExactFormat), number_column(kStateCsvColumns[5], "m/s", kExactFormat),
+       number_column(kStateCsvColumns[6], "rad/s", kExactFormat), integer_column(kStateCsvColumns[7])});
+  return table;
+}
+
+}  // namespace
+
 std::string format_state_csv(const Checkpoint& c, const std::string& provenance) {
-  std::string line = provenance;
-  for (char& ch : line) ch = ch == '\n' || ch == '\r' ? ' ' : ch;  // one '#' line, whatever a scene name holds
-  std::string out = "# " + line + "\nid,x,y,r,vx,vy,omega,fixed\n";
-  char row[512];
+  TableText csv(state_table());
   for (std::size_t i = 0; i < c.x.size(); ++i) {
-    if (!c.alive[i]) continue;
-    std::snprintf(row, sizeof row, "%zu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d\n", i, c.x[i], c.y[i], c.radius[i],
-                  c.vx[i], c.vy[i], c.omega[i], c.fixed[i] ? 1 : 0);
-    out += row;
+    if (c.alive[i]) csv.add({i, c.x[i], c.y[i], c.radius[i], c.vx[i], c.vy[i], c.omega[i], c.fixed[i] != 0});
   }
-  return out;
+  return csv_comments({provenance}) + csv.text();
 }
 
 }  // namespace debrisbox
