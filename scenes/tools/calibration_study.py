@@ -88,7 +88,7 @@ def mean_sd(values):
 
 
 def stats(values):
-    mean, sd, n = mean_sd(float(x) for x in values if x not in ("", None))
+    mean, sd, n = mean_sd(x for x in (float(v) for v in values if v not in ("", None)) if not math.isnan(x))
     return (f"{mean:.6g}", f"{sd:.6g}") if n else ("", "")
 
 

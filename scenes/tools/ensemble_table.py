@@ -39,7 +39,7 @@ def get(summary, path):
 
 
 def mean_of(rows, t0, t1, column):
-    xs = [float(r[column]) for r in rows if t0 - 1e-6 <= float(r["time_s"]) <= t1 + 1e-6 and r.get(column) not in (None, "")]
+    xs = [float(r[column]) for r in rows if t0 - 1e-6 <= float(r["time_s"]) <= t1 + 1e-6 and r.get(column) not in (None, "", "nan")]
     return sum(xs) / len(xs) if xs else None
 
 

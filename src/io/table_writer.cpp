@@ -47,7 +47,7 @@ std::string TableCell::text_in(const TableColumn& column) const {
   }
   switch (kind_) {
     case CellKind::number:
-      return std::isnan(number_) ? std::string() : format_double(number_, column.printf_format.c_str());
+      return std::isnan(number_) ? std::string("nan") : format_double(number_, column.printf_format.c_str());
     case CellKind::integer:
       return text_;
     case CellKind::text:

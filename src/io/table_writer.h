@@ -12,15 +12,13 @@
 // declaration and the docs ("1" for counts and ratios, "" for text and for a column whose name alone says it:
 // lesson.csv's, sweep.csv's headline numbers).
 //
-// One rule for what is not a number: a NaN is an empty cell, in every table. Empty rather than "nan" because
-// io/csv_table reads an empty cell as NaN (as it does the cells missing at the end of a short row, which
-// head_radii.csv has), spreadsheets and pandas read it as missing, the paper scenes' tables (velocity profiles,
-// fits) and sweep.csv and verify's tables already wrote it so, and printf's "nan" has a second spelling, "-nan",
-// for a NaN with its sign bit set. gnuplot (`set datafile separator ','`, plots/) takes an empty cell for missing
-// data: it leaves the point out, and a curve drawn with lines runs on to the next point, where a "nan" (invalid
-// data to gnuplot) would break it. An infinity is a number: "inf" or "-inf", as printf writes it and strtod
-// (io/csv_table) reads it back. An empty cell can also be given on purpose (TableCell{}: a run not started, a rank
-// beyond the shorter list).
+// One rule for what is not a number: a NaN is written "nan", in every table, whatever its sign bit (printf would
+// write "-nan" for some), and an infinity "inf" or "-inf". Every reader takes them: strtod (io/csv_table), Python's
+// float(), pandas, spreadsheets, ParaView; and gnuplot (plots/) takes "nan" for invalid data, which breaks a curve
+// drawn with lines there, as a value that does not exist should (an empty cell is missing data to gnuplot, and the
+// curve would run on across it, drawing a surface over an empty bin). An empty cell is kept for a cell with
+// nothing in it on purpose (TableCell{}: a run not started, a rank beyond the shorter list); io/csv_table reads it
+// as NaN too, as it does the cells missing at the end of a short row (head_radii.csv).
 //
 // A text cell, and a header name, is written as RFC 4180 says (csv_cell below), which split_csv_line undoes.
 // A row with another number of cells than the header, or a cell of the wrong kind for its column, is a bug in

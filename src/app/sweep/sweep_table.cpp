@@ -1,6 +1,7 @@
 #include "app/sweep/sweep_table.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "io/table_writer.h"
@@ -33,14 +34,18 @@ TableWriter sweep_table(const std::vector<SweepParameter>& parameters, const std
   return TableWriter(std::move(c));
 }
 
+// A number the run did not give (a headline its summary lacks, a failed run's timing, both NaN here) is an empty
+// cell: nothing to say, rather than a value that is not a number.
+TableCell given(double v) { return std::isnan(v) ? TableCell() : TableCell(v); }
+
 std::vector<TableCell> row(const std::vector<SweepParameter>& parameters, const std::vector<std::string>& headlines,
                            const SweepResult& r) {
   std::vector<TableCell> cells = {r.run.folder};
   for (std::size_t k = 0; k < parameters.size(); ++k) cells.emplace_back(parameters[k].values[r.run.values[k]]);
   cells.push_back(r.seed ? TableCell(*r.seed) : TableCell());
   cells.push_back(r.status ? TableCell(*r.status) : TableCell());
-  cells.insert(cells.end(), {r.wall_s, r.particle_steps_per_s});
-  for (const std::string& c : headlines) cells.emplace_back(headline_value(r, c));
+  cells.insert(cells.end(), {given(r.wall_s), given(r.particle_steps_per_s)});
+  for (const std::string& c : headlines) cells.push_back(given(headline_value(r, c)));
   cells.emplace_back(r.message);
   return cells;
 }

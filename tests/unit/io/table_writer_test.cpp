@@ -1,5 +1,5 @@
 // The one CSV table writer (src/io/table_writer.h): headers from the declared columns, each column's number
-// format, the NaN rule (an empty cell) and infinities, quoting of text cells, rows of the wrong width or kind
+// format, the NaN rule ("nan") and infinities, quoting of text cells, rows of the wrong width or kind
 // refused, the growing text observers keep, and what io/csv_table reads back of it.
 #include "io/table_writer.h"
 
@@ -66,8 +66,8 @@ TEST(TableWriter, ANumberIsNeverCutShort) {
   EXPECT_EQ(cell.substr(cell.size() - 7), ".000000");
 }
 
-TEST(TableWriter, NaNIsAnEmptyCellAndInfinitiesAreSpelledAsPrintfDoes) {
-  EXPECT_EQ(probe_table().row({kNaN, -kNaN, 3, "x"}), ",,3,x") << "one spelling for either sign of NaN";
+TEST(TableWriter, NaNIsNanAndInfinitiesAreSpelledAsPrintfDoes) {
+  EXPECT_EQ(probe_table().row({kNaN, -kNaN, 3, "x"}), "nan,nan,3,x") << "one spelling for either sign of NaN";
   EXPECT_EQ(probe_table().row({kInf, -kInf, 3, "x"}), "inf,-inf,3,x");
 }
 
@@ -114,9 +114,9 @@ TEST(TableText, GrowsFromItsHeaderARowALine) {
   EXPECT_EQ(t.text(), "time_s,force_N_per_m,count,case\n");
   t.add({0.5, 10.0, 1, "a"});
   t.add({1.0, kNaN, 2, "b"});
-  EXPECT_EQ(t.text(), "time_s,force_N_per_m,count,case\n0.500000,10,1,a\n1.000000,,2,b\n");
+  EXPECT_EQ(t.text(), "time_s,force_N_per_m,count,case\n0.500000,10,1,a\n1.000000,nan,2,b\n");
   EXPECT_THROW(t.add({1.0}), std::logic_error);
-  EXPECT_EQ(t.text(), "time_s,force_N_per_m,count,case\n0.500000,10,1,a\n1.000000,,2,b\n") << "a refused row adds nothing";
+  EXPECT_EQ(t.text(), "time_s,force_N_per_m,count,case\n0.500000,10,1,a\n1.000000,nan,2,b\n") << "a refused row adds nothing";
 }
 
 TEST(TableText, RestoresTheTextItSavedAndRefusesAnotherTables) {
@@ -147,7 +147,7 @@ TEST(TableWriter, TextCellsSplitBackIntoTheirText) {
   }
 }
 
-TEST(TableWriter, CsvTableReadsItsNumbersBackWithNaNForEmptyCells) {
+TEST(TableWriter, CsvTableReadsItsNumbersBackWithNaNForNanAndEmptyCells) {
   TableText t(TableWriter({number_column("time_s", "s", "%.6f"), number_column("force_N_per_m", "N/m", "%.9g"),
                            integer_column("count")}));
   t.add({0.5, 1.25e-7, 3});
@@ -159,9 +159,9 @@ TEST(TableWriter, CsvTableReadsItsNumbersBackWithNaNForEmptyCells) {
   ASSERT_EQ(back.rows.size(), 3u);
   EXPECT_EQ(back.rows[0], (std::vector<double>{0.5, 1.25e-7, 3.0}));
   EXPECT_EQ(back.rows[1][0], 1.5);
-  EXPECT_TRUE(std::isnan(back.rows[1][1])) << "an empty cell is read as NaN";
+  EXPECT_TRUE(std::isnan(back.rows[1][1])) << "nan is read as NaN";
   EXPECT_EQ(back.rows[2][1], -kInf) << "an infinity is read back as one";
-  EXPECT_TRUE(std::isnan(back.rows[2][2]));
+  EXPECT_TRUE(std::isnan(back.rows[2][2])) << "so is an empty cell";
 }
 
 }  // namespace
