@@ -71,7 +71,11 @@ struct NoEnergySink {
 };
 
 // One step of the spring-dashpot-Coulomb law for a touching contact (overlap > 0), with the contact's
-// dashpots. `c.shear` is its tangential spring elongation s (m), advanced here: s += vs dt.
+// dashpots. vn, vs are the relative velocity at the step, which the dashpots and the slip's trial force take;
+// `shear_step` is how far the contact point moved along t over the last step (the velocity it moved with times
+// dt), which advances the tangential spring: `c.shear` += shear_step. The leapfrog moves the disks with
+// v(t - dt/2), so shear_step = vs(t - dt/2) dt is exact for the positions at t, while vn and vs are the velocity at
+// t itself, as the scheme estimates it (sim/simulation.h, "The velocity at the step").
 // Normal: fn = max(kn overlap - eta_n vn, 0) (no tension).
 // Tangential (Cundall-Strack): trial fs = -(ks s + eta_s vs); when |fs| > mu fn the contact slips:
 // fs = mu fn in the direction of the trial force, s is rescaled so that the spring alone carries it
@@ -83,7 +87,7 @@ struct NoEnergySink {
 // the force fs at vs).
 template <class Sink = NoEnergySink>
 inline ContactForce spring_dashpot_coulomb(const ContactLaw& law, ContactState& c, double overlap, double vn,
-                                           double vs, double dt, Sink&& sink = Sink{}) {
+                                           double vs, double shear_step, Sink&& sink = Sink{}) {
   ContactForce f;
   const double spring = law.kn * overlap;
   f.fn = spring - c.eta_n * vn;
@@ -96,7 +100,7 @@ inline ContactForce spring_dashpot_coulomb(const ContactLaw& law, ContactState& 
   }
   sink.pushed(c.eta_n, vn);
   const double before = c.shear;
-  c.shear += vs * dt;
+  c.shear += shear_step;
   const double trial = -(law.ks * c.shear + c.eta_s * vs);
   const double limit = law.mu * f.fn;
   if (std::abs(trial) > limit) {
@@ -122,10 +126,23 @@ inline double water_drag(double half_cd_a_rho, double v) { return -half_cd_a_rho
 // exceeds 1 (it reverses v, and beyond 2 it amplifies it: a stiff drag blows up); the cap then takes the
 // force that stops v in that step, the stiff limit of the drag's own decay. Below the cap it is the explicit
 // term exactly, so wherever the explicit term does not overshoot, nothing changes (docs/model.md).
+// This is the lagged scheme's drag, where the velocity at the step is the one the step changes, v(t - dt/2).
 inline double water_drag_limited(double half_cd_a_rho, double v, double inverse_mass, double dt) {
   const double f = water_drag(half_cd_a_rho, v);
   if (half_cd_a_rho * std::abs(v) * dt * inverse_mass <= 1.0) return f;
   return -v / (dt * inverse_mass);
+}
+
+// The drag of the predicted scheme: the explicit term at the velocity at the step, v_step, bounded by what the
+// step does to the velocity it changes, v_moved = v(t - dt/2): it may slow v_moved down, at most to rest within
+// the step, never reverse it nor push it on. Where the two velocities agree in sign and the drag is not stiff,
+// that is the explicit term exactly; in the stiff limit it is water_drag_limited's stop. (A cap on v_step
+// instead would leave the stiff limit marginal: the predicted velocity overshoots, the stop takes it back, and the
+// two alternate without decay.) `inverse_mass` > 0.
+inline double water_drag_predicted(double half_cd_a_rho, double v_step, double v_moved, double inverse_mass, double dt) {
+  const double f = water_drag(half_cd_a_rho, v_step);
+  const double stop = -v_moved / (dt * inverse_mass);
+  return v_moved > 0.0 ? std::clamp(f, stop, 0.0) : std::clamp(f, 0.0, stop);
 }
 
 // Rolling resistance, an optional term the paper does not have (its reference 7 is a "modified" DEM; this

@@ -458,6 +458,21 @@ TimeSettings read_time(const JsonReader& r) {
   return time;
 }
 
+// integration.scheme: absent = "predicted" (written into the effective JSON, so that the scheme is part of every
+// scene's hash: the two give different results).
+IntegrationSettings read_integration(const JsonReader& r) {
+  const JsonReader block = r.object_or_empty("integration", {"scheme"}, "an object {\"scheme\"}");
+  IntegrationSettings out;
+  const std::string scheme = block.string_or("scheme", "predicted");
+  if (scheme == "lagged") {
+    out.scheme = VelocityScheme::lagged;
+  } else if (scheme != "predicted") {
+    block.child("scheme").fail("\"predicted\" (the velocity at the step, second order) or \"lagged\" (half a step "
+                               "behind, first order)");
+  }
+  return out;
+}
+
 StartFrom read_start(const JsonReader& st, const std::string& file) {
   StartFrom sf;
   sf.from = st.string("from", true);
@@ -673,7 +688,8 @@ Scene build_scene(const json& root, const std::string& file) {
   json effective = json::object();
   JsonReader r(root, file, "", &effective);
   r.expect_object({"name", "description", "gravity", "material", "particles", "geometry", "contact", "water",
-                   "damping", "time", "start", "stop", "domain", "watchdog", "output", "analysis", "lesson"},
+                   "damping", "time", "integration", "start", "stop", "domain", "watchdog", "output", "analysis",
+                   "lesson"},
                   "a JSON object at the top level");
   read_identity(r, file, s);
   // Ahead of the particles and walls that name them (read_contact reads them again, into the effective JSON).
@@ -687,6 +703,7 @@ Scene build_scene(const json& root, const std::string& file) {
   }
   if (r.has("damping")) s.damping = read_damping(r.object("damping", {"translational", "rotational"}));
   s.time = read_time(r);
+  s.integration = read_integration(r);
   if (r.has("start")) {
     s.start = read_start(r.object("start", {"from", "at", "clock"},
                                   "an object {\"from\": \"scene.json\", \"at\": t or \"end\", \"clock\": t}"),

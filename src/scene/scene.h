@@ -155,6 +155,16 @@ struct TimeSettings {
   bool allow_unstable_dt = false;  // skip the critical-step refusal (for testing the watchdog only)
 };
 
+// Where the velocity-dependent terms (the dashpots, the Coulomb slip's trial force, the water drag) take the
+// velocity at the step time t, which the leapfrog does not hold: it holds v(t - dt/2), the velocity the disks
+// moved with (sim/simulation.h, "The velocity at the step"; docs/model.md, "The velocity at the step").
+//   predicted  v(t - dt/2) + (v(t - dt/2) - v(t - 3dt/2)) / 2: second order (the default)
+//   lagged     v(t - dt/2): first order, as the paper's code of 1990 and LAMMPS's granular styles have it
+enum class VelocityScheme { predicted, lagged };
+struct IntegrationSettings {
+  VelocityScheme scheme = VelocityScheme::predicted;
+};
+
 // Continue another scene's state at time `at` (or at its end), with this scene's own geometry and model.
 struct StartFrom {
   std::string from;   // path as written in the scene
@@ -264,6 +274,7 @@ struct Scene {
   std::optional<Water> water;
   std::optional<GlobalDamping> damping;
   TimeSettings time;
+  IntegrationSettings integration;
   std::optional<StartFrom> start;
   std::optional<StopCondition> stop;
   std::optional<AnalysisSettings> analysis;

@@ -24,6 +24,11 @@ Checkpoint make_checkpoint(const Simulation& sim, const std::string& scene_name,
   c.radius = s.radius;
   c.fixed = s.fixed;
   c.alive = s.alive;
+  if (sim.predicted()) {
+    c.vx_step = sim.step_vx();
+    c.vy_step = sim.step_vy();
+    c.omega_step = sim.step_omega();
+  }
   c.pairs = sim.pair_history();
   c.walls = sim.wall_history();
   return c;

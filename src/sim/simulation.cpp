@@ -32,6 +32,11 @@ Simulation::Simulation(ModelTerms terms, std::vector<WallSegment> segments, Part
   fx_.assign(state_.size(), 0.0);
   fy_.assign(state_.size(), 0.0);
   torque_.assign(state_.size(), 0.0);
+  if (predicted()) {  // no step before: the first one takes the state's velocities
+    step_vx_ = state_.vx;
+    step_vy_ = state_.vy;
+    step_omega_ = state_.omega;
+  }
   // A state built array by array (tests, tools) may leave out the materials: its disks then have none. Any other
   // length is a caller's mistake, which the look-ups of the step would turn into reads out of bounds.
   if (state_.material.empty()) state_.material.assign(state_.size(), 0);
@@ -139,25 +144,40 @@ struct SlotForce {
   double contact_fn = 0.0;
 };
 
+// The relative velocity of a slot's contact point along n and t: at the step (what the dashpots, the slip and
+// the drag take), and the one the last step moved it with (what advances the tangential spring and bounds the
+// drag). Under the lagged scheme the two are the same.
+struct SlotVelocity {
+  double vn = 0.0, vs = 0.0;
+  double vn_moved = 0.0, vs_moved = 0.0;
+};
+
 // One law for particle-particle and particle-wall slots (only the geometry differs): the spring, dashpot
 // and Coulomb law while touching, history ended otherwise, plus the water drag, which also acts across the
 // film. Adds what it dissipated to `d`.
-template <bool kWater>
-inline SlotForce slot_force(const ContactLaw& law, ContactState& c, double overlap, double vn, double vs, double dt,
+template <bool kPredicted, bool kWater>
+inline SlotForce slot_force(const ContactLaw& law, ContactState& c, double overlap, const SlotVelocity& v, double dt,
                             InverseMass inv, Dissipation& d) {
   SlotForce out;
   if (overlap > 0.0) {
-    const ContactForce f = spring_dashpot_coulomb(law, c, overlap, vn, vs, dt, d);
+    const ContactForce f = spring_dashpot_coulomb(law, c, overlap, v.vn, v.vs, v.vs_moved * dt, d);
     out.fn = out.contact_fn = f.fn;
     out.fs = f.fs;
   } else {
     end_history(c);
   }
   if constexpr (kWater) {
-    const double dn = water_drag_limited(c.drag, vn, inv.n, dt), ds = water_drag_limited(c.drag, vs, inv.t, dt);
+    double dn, ds;
+    if constexpr (kPredicted) {
+      dn = water_drag_predicted(c.drag, v.vn, v.vn_moved, inv.n, dt);
+      ds = water_drag_predicted(c.drag, v.vs, v.vs_moved, inv.t, dt);
+    } else {
+      dn = water_drag_limited(c.drag, v.vn, inv.n, dt);
+      ds = water_drag_limited(c.drag, v.vs, inv.t, dt);
+    }
     out.fn += dn;
     out.fs += ds;
-    *d.drag_power -= dn * vn + ds * vs;
+    *d.drag_power -= dn * v.vn + ds * v.vs;
   }
   return out;
 }
@@ -267,11 +287,12 @@ void with_flags(F&& f, bool flag, Flags... rest) {
 // does not use costs nothing; the run's combination is fixed, so it is chosen once here.
 void Simulation::choose_force_loops() {
   const bool water = terms_.water.has_value(), pairs = terms_.has_pairs();
-  with_flags([this]<bool kWater, bool kRolling, bool kPairs>() { pair_loop_ = &Simulation::pair_forces<kWater, kRolling, kPairs>; },
-             water, terms_.particle_rolling, pairs);
-  with_flags([this]<bool kWater, bool kRecord, bool kRolling, bool kPairs>() {
-    wall_loop_ = &Simulation::wall_forces<kWater, kRecord, kRolling, kPairs>;
-  }, water, any_record_, terms_.wall_rolling, pairs);
+  with_flags([this]<bool kPredicted, bool kWater, bool kRolling, bool kPairs>() {
+    pair_loop_ = &Simulation::pair_forces<kPredicted, kWater, kRolling, kPairs>;
+  }, predicted(), water, terms_.particle_rolling, pairs);
+  with_flags([this]<bool kPredicted, bool kWater, bool kRecord, bool kRolling, bool kPairs>() {
+    wall_loop_ = &Simulation::wall_forces<kPredicted, kWater, kRecord, kRolling, kPairs>;
+  }, predicted(), water, any_record_, terms_.wall_rolling, pairs);
 }
 
 void Simulation::step() {
@@ -281,11 +302,15 @@ void Simulation::step() {
   std::fill(torque_.begin(), torque_.end(), 0.0);
   (this->*pair_loop_)();
   (this->*wall_loop_)();
-  terms_.damping ? integrate<true>() : integrate<false>();
+  if (predicted()) {
+    terms_.damping ? integrate<true, true>() : integrate<true, false>();
+  } else {
+    terms_.damping ? integrate<false, true>() : integrate<false, false>();
+  }
   ++steps_;
 }
 
-template <bool kWater, bool kRolling, bool kPairs>
+template <bool kPredicted, bool kWater, bool kRolling, bool kPairs>
 void Simulation::pair_forces() {
   const double dt = terms_.dt;
   const double reach = reach_;
@@ -299,6 +324,9 @@ void Simulation::pair_forces() {
   const double* vx = state_.vx.data();
   const double* vy = state_.vy.data();
   const double* w = state_.omega.data();
+  [[maybe_unused]] const double* ux = step_vx_.data();  // at the step (kPredicted)
+  [[maybe_unused]] const double* uy = step_vy_.data();
+  [[maybe_unused]] const double* uw = step_omega_.data();
   const double* r = state_.radius.data();
   [[maybe_unused]] const double* im = state_.inv_mass.data();
   [[maybe_unused]] const double* ii = state_.inv_inertia.data();
@@ -329,8 +357,14 @@ void Simulation::pair_forces() {
     // other (faster than any step could land in the overlap watch's window).
     if (dx * (dx - dt * rvx) + dy * (dy - dt * rvy) < 0.0) [[unlikely]] note_event(StepEvent::Kind::pair_crossing, c.i, c.j, false, 0.0);
     const double li = r[i] - 0.5 * overlap, lj = r[j] - 0.5 * overlap;
-    const double vn = rvx * nx + rvy * ny;
-    const double vs = -rvx * ny + rvy * nx - w[i] * li - w[j] * lj;
+    SlotVelocity v;
+    v.vn = v.vn_moved = rvx * nx + rvy * ny;
+    v.vs = v.vs_moved = -rvx * ny + rvy * nx - w[i] * li - w[j] * lj;
+    if constexpr (kPredicted) {
+      const double svx = ux[j] - ux[i], svy = uy[j] - uy[i];
+      v.vn = svx * nx + svy * ny;
+      v.vs = -svx * ny + svy * nx - uw[i] * li - uw[j] * lj;
+    }
     InverseMass inv;
     if constexpr (kWater) {
       inv.n = im[i] + im[j];
@@ -338,7 +372,7 @@ void Simulation::pair_forces() {
     }
     const ContactLaw& law = kPairs ? laws[mat[i] * rows + mat[j]].law : class_law;
     if constexpr (kPairs) lost.half_ks = 0.5 * law.ks;
-    const SlotForce f = slot_force<kWater>(law, c.contact, overlap, vn, vs, dt, inv, lost);
+    const SlotForce f = slot_force<kPredicted, kWater>(law, c.contact, overlap, v, dt, inv, lost);
     // Force on j: fn n + fs t, t = (-ny, nx); on i the opposite. Both get torque -fs * lever.
     const double fxj = f.fn * nx - f.fs * ny, fyj = f.fn * ny + f.fs * nx;
     fx[j] += fxj;
@@ -362,7 +396,7 @@ void Simulation::clear_segment_loads() {
   std::fill(seg_moment_.begin(), seg_moment_.end(), 0.0);
 }
 
-template <bool kWater, bool kRecord, bool kRolling, bool kPairs>
+template <bool kPredicted, bool kWater, bool kRecord, bool kRolling, bool kPairs>
 void Simulation::wall_forces() {
   const double dt = terms_.dt;
   const double reach = reach_;
@@ -416,8 +450,13 @@ void Simulation::wall_forces() {
     if (overlap > watched * ri) [[unlikely]] note_event(StepEvent::Kind::deep_overlap, c.i, c.seg, true, overlap);
     if (c.contact.shear == 0.0 && overlap > 0.0) [[unlikely]] carry_across_joint(slot, end, segments_, state_, reach);
     const double li = ri - 0.5 * overlap;
-    const double vn = -(state_.vx[i] * nx + state_.vy[i] * ny);
-    const double vs = -(-state_.vx[i] * ny + state_.vy[i] * nx) - state_.omega[i] * li;
+    SlotVelocity v;
+    v.vn = v.vn_moved = -(state_.vx[i] * nx + state_.vy[i] * ny);
+    v.vs = v.vs_moved = -(-state_.vx[i] * ny + state_.vy[i] * nx) - state_.omega[i] * li;
+    if constexpr (kPredicted) {
+      v.vn = -(step_vx_[i] * nx + step_vy_[i] * ny);
+      v.vs = -(-step_vx_[i] * ny + step_vy_[i] * nx) - step_omega_[i] * li;
+    }
     InverseMass inv;  // the wall is immobile
     if constexpr (kWater) {
       inv.n = state_.inv_mass[i];
@@ -425,7 +464,7 @@ void Simulation::wall_forces() {
     }
     const ContactLaw& law = kPairs ? laws[state_.material[i] * rows + s.material].law : class_law;
     if constexpr (kPairs) lost.half_ks = 0.5 * law.ks;
-    const SlotForce f = slot_force<kWater>(law, c.contact, overlap, vn, vs, dt, inv, lost);
+    const SlotForce f = slot_force<kPredicted, kWater>(law, c.contact, overlap, v, dt, inv, lost);
     const double fxw = f.fn * nx - f.fs * ny, fyw = f.fn * ny + f.fs * nx;  // force on the wall
     fx_[i] -= fxw;
     fy_[i] -= fyw;
@@ -448,7 +487,8 @@ void Simulation::wall_forces() {
 // v+ = (v- (1 - c) + dt a) / (1 + c), c = C dt / (2 m).
 // The ledger gets the damping's work with that same mid-step velocity, which is what the kinetic energy
 // sees (m (v+^2 - v-^2) / 2 = dt F . (v+ + v-) / 2 exactly); gravity's needs nothing here (gravity_work()).
-template <bool kDamping>
+// Under the predicted scheme it also keeps the velocity at the next step, v+ + (v+ - v-) / 2.
+template <bool kPredicted, bool kDamping>
 void Simulation::integrate() {
   const double dt = terms_.dt;
   const double gx = terms_.gravity.x, gy = terms_.gravity.y;
@@ -472,9 +512,9 @@ void Simulation::integrate() {
     if (im[i] == 0.0 || !alive[i]) continue;  // fixed or removed
     const double ax = fx_[i] * im[i] + gx, ay = fy_[i] * im[i] + gy;
     const double alpha = torque_[i] * ii[i];
+    [[maybe_unused]] const double vx0 = vx[i], vy0 = vy[i], w0 = w[i];
     if constexpr (kDamping) {
       const double c = ct * im[i], d = cr * ii[i];
-      const double vx0 = vx[i], vy0 = vy[i], w0 = w[i];
       vx[i] = (vx0 * (1.0 - c) + dt * ax) / (1.0 + c);
       vy[i] = (vy0 * (1.0 - c) + dt * ay) / (1.0 + c);
       w[i] = (w0 * (1.0 - d) + dt * alpha) / (1.0 + d);
@@ -485,6 +525,11 @@ void Simulation::integrate() {
       vx[i] += dt * ax;
       vy[i] += dt * ay;
       w[i] += dt * alpha;
+    }
+    if constexpr (kPredicted) {
+      step_vx_[i] = vx[i] + 0.5 * (vx[i] - vx0);
+      step_vy_[i] = vy[i] + 0.5 * (vy[i] - vy0);
+      step_omega_[i] = w[i] + 0.5 * (w[i] - w0);
     }
     x[i] += dt * vx[i];
     y[i] += dt * vy[i];
@@ -545,6 +590,7 @@ std::int64_t Simulation::remove_outside(Vec2d lo, Vec2d hi) {
       add_to_book(ledger_.book_removed, state_, i);
       state_.alive[i] = 0;
       state_.vx[i] = state_.vy[i] = state_.omega[i] = 0.0;
+      if (predicted()) step_vx_[i] = step_vy_[i] = step_omega_[i] = 0.0;
       detector_.remove_particle(static_cast<std::int32_t>(i));
       ++count;
     }
@@ -643,6 +689,17 @@ void Simulation::restore_history(const std::vector<PairHistory>& pairs, const st
     auto it = std::lower_bound(wslots.begin(), wslots.end(), key, wall_less);
     if (it != wslots.end() && it->i == h.i && it->seg == h.seg) it->contact.shear = h.shear;
   }
+}
+
+void Simulation::restore_step_velocity(std::vector<double> vx, std::vector<double> vy, std::vector<double> omega) {
+  if (!predicted() || vx.empty()) return;
+  if (vx.size() != state_.size() || vy.size() != state_.size() || omega.size() != state_.size()) {
+    throw std::invalid_argument("Simulation: " + std::to_string(vx.size()) + " velocities at the step for " +
+                                std::to_string(state_.size()) + " particles");
+  }
+  step_vx_ = std::move(vx);
+  step_vy_ = std::move(vy);
+  step_omega_ = std::move(omega);
 }
 
 std::vector<PairHistory> Simulation::pair_history() const {

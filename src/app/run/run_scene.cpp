@@ -64,6 +64,10 @@ struct StartState {
   std::int64_t removed = 0;
   std::vector<PairHistory> pairs;
   std::vector<WallHistory> walls;
+  // The velocities at the next step (the predicted scheme's; empty: the first step takes the state's).
+  struct {
+    std::vector<double> vx, vy, omega;
+  } step_velocity;
 };
 
 std::string provenance(const RunRequest& req) {
@@ -135,6 +139,7 @@ StartState from_checkpoint(const Checkpoint& c, const RunRequest& req) {
   s.removed = c.removed;
   s.pairs = c.pairs;
   s.walls = c.walls;
+  s.step_velocity = {c.vx_step, c.vy_step, c.omega_step};
   return s;
 }
 
@@ -162,6 +167,8 @@ std::optional<StartState> start_state(const RunRequest& req, int& status) {
 std::unique_ptr<Simulation> started_simulation(const Scene& scene, StartState start) {
   auto sim = make_simulation(scene, std::move(start.particles), start.time_origin, start.steps);
   sim->restore_history(start.pairs, start.walls);
+  auto& [vx, vy, omega] = start.step_velocity;
+  sim->restore_step_velocity(std::move(vx), std::move(vy), std::move(omega));
   sim->restore_removed(start.removed);
   return sim;
 }

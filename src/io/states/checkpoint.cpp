@@ -10,7 +10,7 @@ namespace debrisbox {
 
 namespace {
 constexpr std::string_view kMagic = "debrisbox-checkpoint";
-constexpr std::uint32_t kFormat = 3;
+constexpr std::uint32_t kFormat = 4;
 }  // namespace
 
 const std::string* Checkpoint::observer(std::string_view name) const {
@@ -35,6 +35,7 @@ std::string encode_checkpoint(const Checkpoint& c) {
   for (const auto* v : {&c.x, &c.y, &c.vx, &c.vy, &c.angle, &c.omega, &c.radius}) w.vec(*v);
   w.vec(c.fixed);
   w.vec(c.alive);
+  for (const auto* v : {&c.vx_step, &c.vy_step, &c.omega_step}) w.vec(*v);
   w.u64(c.pairs.size());
   for (const PairHistory& p : c.pairs) {
     w.i32(p.i);
@@ -63,7 +64,7 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& source
   if (!magic_fits || r.str() != kMagic) throw std::runtime_error(source + ": not a debrisbox checkpoint");
   const std::uint32_t format = r.u32();
   if (format != kFormat) {
-    // 1: no observer state; 2: an energy ledger without the rolling-resistance term.
+    // 1: no observer state; 2: an energy ledger without the rolling-resistance term; 3: no velocity at the step.
     const std::string why = format < kFormat ? " (an older debrisbox's, without all the state a resume needs)"
                                              : " (a newer debrisbox's)";
     throw std::runtime_error(source + ": checkpoint format " + std::to_string(format) + why + ", this program (" +
@@ -86,6 +87,10 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& source
     if (v->size() != n) throw std::runtime_error(source + ": inconsistent particle arrays");
   }
   if (c.fixed.size() != n || c.alive.size() != n) throw std::runtime_error(source + ": inconsistent particle arrays");
+  for (auto* v : {&c.vx_step, &c.vy_step, &c.omega_step}) {
+    *v = r.vec<double>();
+    if (!v->empty() && v->size() != n) throw std::runtime_error(source + ": inconsistent particle arrays");
+  }
   const auto check_id = [&](std::int32_t id, std::uint64_t bound) {
     if (id < 0 || static_cast<std::uint64_t>(id) >= bound) throw std::runtime_error(source + ": contact names a missing id");
   };

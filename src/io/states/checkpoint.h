@@ -4,10 +4,11 @@
 // named block that the observer encodes and decodes itself. Little-endian binary (io/binary_stream.h),
 // atomic writes.
 //
-// Format 2 (debrisbox 0.2): str magic "debrisbox-checkpoint", u32 format, str program version, scene name,
-// scene hash, f64 dt, time origin, u64 steps, removed, wall segments, the particle arrays, the pair and wall
-// histories, then u64 observer blocks, each str name and str bytes. Format 1 had no observer blocks: a run
-// resumed from it could not reproduce its analyses, so it is refused.
+// Format 4 (debrisbox 0.6): str magic "debrisbox-checkpoint", u32 format, str program version, scene name,
+// scene hash, f64 dt, time origin, u64 steps, removed, wall segments, the particle arrays, the velocities at the
+// next step (empty under the lagged scheme), the pair and wall histories, then u64 observer blocks, each str name
+// and str bytes. Older formats lack state a resume needs (1 the observers, 2 the rolling-resistance ledger, 3 the
+// velocities at the step), so they are refused.
 #pragma once
 
 #include <filesystem>
@@ -37,6 +38,9 @@ struct Checkpoint {
   // Particle state; masses are not stored: they follow from radius and the scene's density.
   std::vector<double> x, y, vx, vy, angle, omega, radius;
   std::vector<std::uint8_t> fixed, alive;
+  // The velocities the next step's velocity-dependent terms take (sim/simulation.h, "The velocity at the step"):
+  // each empty, or one per particle.
+  std::vector<double> vx_step, vy_step, omega_step;
   std::vector<PairHistory> pairs;
   std::vector<WallHistory> walls;
   std::vector<ObserverState> observers;

@@ -340,7 +340,8 @@ TEST(SceneErrors, UnknownKeyFarFromEveryKeyHasNoSuggestion) {
   EXPECT_EQ(e.json_path(), "/zebra");
   EXPECT_EQ(e.found(), R"(unknown key "zebra")");
   EXPECT_EQ(e.expected(),
-            "one of the keys: analysis, contact, damping, description, domain, geometry, gravity, lesson, material, name, "
+            "one of the keys: analysis, contact, damping, description, domain, geometry, gravity, integration, lesson, "
+            "material, name, "
             "output, particles, start, stop, time, watchdog, water");
 }
 

@@ -4,11 +4,13 @@
 //
 // Where the tolerances come from. Gravity and global damping are counted with the mid-step velocity, exactly
 // as the leapfrog applies them: they close with the kinetic energy to rounding (1e-12 relative). A dashpot
-// (and a slip, and the drag) is counted with the velocity its force was computed from, v(t - dt/2), while the
-// kinetic energy changes by f . (v(t - dt/2) + v(t + dt/2)) / 2 dt. Over one contact of a head-on pair the
-// difference sums to eta dt / 4 (vn_in^2 - vn_out^2) (a telescoping sum), which is zeta w0 dt of the energy
-// the dashpot dissipated (w0 = sqrt(kn / m_eff), eta = 2 zeta sqrt(m_eff kn)): a first-order term, positive
-// (the ledger overstates what a decelerating dashpot took). The springs' own error is second order.
+// (and a slip, and the drag) is counted with the velocity its force was computed from, while the kinetic energy
+// changes by f . (v(t - dt/2) + v(t + dt/2)) / 2 dt. Under the lagged scheme that velocity is v(t - dt/2), and
+// over one contact of a head-on pair the difference sums to eta dt / 4 (vn_in^2 - vn_out^2) (a telescoping sum),
+// which is zeta w0 dt of the energy the dashpot dissipated (w0 = sqrt(kn / m_eff), eta = 2 zeta sqrt(m_eff kn)): a
+// first-order term, positive (the ledger overstates what a decelerating dashpot took). Under the predicted
+// scheme (the default) it is the velocity at the step, which differs from the mid-step mean by O(dt^2): the
+// residual is second order, as the springs' own error is.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -38,26 +40,26 @@ constexpr double kRadius = 0.3, kDensity = 2500.0, kKn = 9e6;
 const double kMass = kDensity * M_PI * kRadius * kRadius;
 
 // A head-on pair at 1 m/s relative speed, without gravity; steps until they are apart again.
-std::unique_ptr<Simulation> collided_pair(const char* damping, double dt) {
+std::unique_ptr<Simulation> collided_pair(const char* damping, double dt, const char* scheme = "predicted") {
   char json[2048];
   std::snprintf(json, sizeof json, R"({
-    "gravity": [0, 0],
+    "gravity": [0, 0], "integration": {"scheme": "%s"},
     "particles": {"list": [
       {"position": [0, 0], "radius": %g, "velocity": [0.5, 0]},
       {"position": [0.61, 0], "radius": %g, "velocity": [-0.5, 0]}]},
     "contact": {"particle_particle": {"kn": %g, "ks": 3e6, "mu": 0.1, %s}},
     "time": {"dt": %g, "end": 1, "output_interval": 0.01}})",
-                kRadius, kRadius, kKn, damping, dt);
+                scheme, kRadius, kRadius, kKn, damping, dt);
   auto sim = make(json);
   const ParticleState& s = sim->state();
   while (!(s.vx[1] - s.vx[0] > 0.0 && s.x[1] - s.x[0] > 2 * kRadius + 0.005)) sim->step();
   return sim;
 }
 
-TEST(EnergyLedger, RestitutionPairClosesWithinTheDashpotsBookkeepingTerm) {
+TEST(EnergyLedger, RestitutionPairClosesWithinTheLaggedDashpotsBookkeepingTerm) {
   const double e = 0.5, dt = 1e-5;
   const double zeta = damping_ratio_from_restitution(e), w0 = std::sqrt(kKn / (kMass / 2));
-  auto sim = collided_pair(R"("restitution": 0.5)", dt);
+  auto sim = collided_pair(R"("restitution": 0.5)", dt, "lagged");
   const EnergyLedger l = sim->ledger();
   const double v_out = sim->state().vx[1] - sim->state().vx[0];
   const double m_eff = kMass / 2, v_in = 1.0;
@@ -74,12 +76,26 @@ TEST(EnergyLedger, RestitutionPairClosesWithinTheDashpotsBookkeepingTerm) {
   EXPECT_LT(residual(*sim) / l.work_done(), zeta * w0 * dt);
 }
 
+TEST(EnergyLedger, RestitutionPairClosesToSecondOrderUnderThePredictedScheme) {
+  // The lagged scheme's first-order term, zeta w0 dt of the work (5.4e-4 here), is gone: what is left is below
+  // (w0 dt)^2 of the work (2.5e-6; measured 1.9e-6), as for the springs alone.
+  const double dt = 1e-5, w0 = std::sqrt(kKn / (kMass / 2));
+  auto sim = collided_pair(R"("restitution": 0.5)", dt);
+  const double v_out = sim->state().vx[1] - sim->state().vx[0], m_eff = kMass / 2;
+  const double lost = 0.5 * m_eff * (1.0 - v_out * v_out);
+  const EnergyLedger l = sim->ledger();
+  std::printf("restitution pair, predicted: lost %.6g, normal dashpot %.6g, residual %.3g of the work\n", lost,
+              l.normal_damping, residual(*sim) / l.work_done());
+  EXPECT_LT(std::abs(residual(*sim)) / l.work_done(), (w0 * dt) * (w0 * dt));
+  EXPECT_NEAR(l.normal_damping, lost, (w0 * dt) * (w0 * dt) * lost);
+}
+
 // The observed order: the least-squares slope of log |residual| against log dt over dt, dt/2, dt/4, dt/8.
-double observed_order(const char* damping) {
+double observed_order(const char* damping, const char* scheme = "predicted") {
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   int n = 0;
   for (double dt : {4e-5, 2e-5, 1e-5, 5e-6}) {
-    auto sim = collided_pair(damping, dt);
+    auto sim = collided_pair(damping, dt, scheme);
     const double x = std::log(dt), y = std::log(std::abs(residual(*sim)) / sim->ledger().work_done());
     sx += x, sy += y, sxx += x * x, sxy += x * y, ++n;
   }
@@ -95,11 +111,18 @@ TEST(EnergyLedger, ElasticPairResidualShrinksAsDtSquared) {
   EXPECT_LT(order, 2.5);
 }
 
-TEST(EnergyLedger, DampedPairResidualShrinksAsDt) {
+TEST(EnergyLedger, DampedPairResidualShrinksAsDtUnderTheLaggedScheme) {
   // The dashpot's bookkeeping term zeta w0 dt dominates: first order, as the lagged dashpot itself.
-  const double order = observed_order(R"("restitution": 0.5)");
-  std::printf("damped pair: observed order %.2f\n", order);
+  const double order = observed_order(R"("restitution": 0.5)", "lagged");
+  std::printf("damped pair, lagged: observed order %.2f\n", order);
   EXPECT_NEAR(order, 1.0, 0.05);
+}
+
+TEST(EnergyLedger, DampedPairResidualShrinksAsDtSquaredUnderThePredictedScheme) {
+  const double order = observed_order(R"("restitution": 0.5)");
+  std::printf("damped pair, predicted: observed order %.2f\n", order);
+  EXPECT_GT(order, 1.8);
+  EXPECT_LT(order, 2.2);
 }
 
 TEST(EnergyLedger, GlobalDampingAndGravityCloseToRounding) {

@@ -79,7 +79,7 @@ TEST(MaterialLaws, TheStepLimitIsTheStiffestAndMostDampedOfEveryLaw) {
   const StepLimit d = step_limit(ModelTerms::from_scene(scene("{" + undamped + R"(, "pairs": [
       {"materials": ["a", "a"], "kn": 1e6, "ks": 5e5, "mu": 0.5, "restitution": 0.5}]})")), 2.0);
   EXPECT_NEAR(d.zeta_max, 0.2154537619662468, 1e-15);  // e = 0.5
-  EXPECT_NEAR(d.critical, 2e-3 * (std::sqrt(1.0 + d.zeta_max * d.zeta_max) - d.zeta_max), 1e-15);
+  EXPECT_NEAR(d.critical, 2e-3 * (std::sqrt(1.0 + 4.0 * d.zeta_max * d.zeta_max) - 2.0 * d.zeta_max), 1e-15);
 }
 
 // 82 disks poured into a box with water, rolling resistance and a wall probe, once with no materials and once

@@ -85,9 +85,10 @@ TEST(StepLimit, UndampedIsTwiceRootOfMassOverStiffness) {
 }
 
 TEST(StepLimit, DampingLowersItByTheCentralDifferenceFactor) {
-  // Particle-particle: eta_n = 400 on kn = 1e6 at m = 2 kg is zeta = 400 / (2 sqrt(2e6)) = 0.1414;
+  // Lagged: particle-particle: eta_n = 400 on kn = 1e6 at m = 2 kg is zeta = 400 / (2 sqrt(2e6)) = 0.1414;
   // particle-wall: e = 0.5, zeta = 0.2155, the larger. critical = 2e-3 (sqrt(1 + z^2) - z) = 1.61499e-3.
-  const StepLimit l = step_limit(ModelTerms::from_scene(scene(kMixed)), 2.0);
+  const std::string lagged = R"(, "integration": {"scheme": "lagged"})";
+  const StepLimit l = step_limit(ModelTerms::from_scene(scene(kMixed, lagged)), 2.0);
   EXPECT_NEAR(l.zeta_max, 0.2154537619662468, 1e-15);
   EXPECT_NEAR(l.critical, 0.0016149862402159857, 1e-15);
   // A heavier dashpot on the particle-particle class takes over: eta_n = 2000, zeta = 1/sqrt(2),
@@ -95,19 +96,25 @@ TEST(StepLimit, DampingLowersItByTheCentralDifferenceFactor) {
   const std::string heavy = R"({
     "particle_particle": {"kn": 1e6, "ks": 5e5, "mu": 0.5, "eta_n": 2000, "eta_s": 0},
     "particle_wall": {"kn": 2e6, "ks": 1e6, "mu": 0.3, "restitution": 0.5}})";
-  const StepLimit h = step_limit(ModelTerms::from_scene(scene(heavy)), 2.0);
+  const StepLimit h = step_limit(ModelTerms::from_scene(scene(heavy, lagged)), 2.0);
   EXPECT_NEAR(h.zeta_max, 1.0 / std::sqrt(2.0), 1e-15);
   EXPECT_NEAR(h.critical, 0.001035276180410083, 1e-15);
+  // Predicted (the default): the lagged factor at twice the damping ratio, 2e-3 (sqrt(1 + 4 z^2) - 2 z):
+  // 1.31596e-3 at z = 0.2155, 2e-3 (sqrt(3) - sqrt(2)) = 6.3567e-4 at z = 1/sqrt(2).
+  EXPECT_NEAR(step_limit(ModelTerms::from_scene(scene(kMixed)), 2.0).critical, 0.0013159648254754135, 1e-15);
+  EXPECT_NEAR(step_limit(ModelTerms::from_scene(scene(heavy)), 2.0).critical, 2e-3 * (std::sqrt(3.0) - std::sqrt(2.0)),
+              1e-15);
   // The damping ratio of a dashpot falls with the mass it acts on: at m_min = 8 kg, 2000 / (2 sqrt(8e6)).
   EXPECT_NEAR(step_limit(ModelTerms::from_scene(scene(heavy)), 8.0).zeta_max, 1.0 / std::sqrt(8.0), 1e-15);
 }
 
 // Largest |y - y_eq| over steps [40, 60) of a disk resting on the floor, started 10 nm above its
 // equilibrium, with dt = factor * the critical step of its own mass.
-double late_amplitude(double factor) {
+double late_amplitude(double factor, const char* scheme) {
   Scene s = scene(R"({
     "particle_particle": {"kn": 1e6, "ks": 5e5, "mu": 0.5, "restitution": 0.5},
-    "particle_wall": {"kn": 1e6, "ks": 5e5, "mu": 0.5, "restitution": 0.5}})");
+    "particle_wall": {"kn": 1e6, "ks": 5e5, "mu": 0.5, "restitution": 0.5}})",
+                  std::string(R"(, "integration": {"scheme": ")") + scheme + "\"}");
   ParticleState state = initial_state(s);
   const double m = state.mass[0], r = state.radius[0];
   const StepLimit limit = step_limit(ModelTerms::from_scene(s), m);
@@ -124,13 +131,23 @@ double late_amplitude(double factor) {
   return late / kA0;
 }
 
-TEST(StepLimit, IsTheEnginesStabilityLimitForADampedContact) {
+TEST(StepLimit, IsTheEnginesStabilityLimitForADampedContactUnderTheLaggedScheme) {
   // The central-difference eigenvalues at zeta = 0.2155: modulus 0.57 per step at 0.97 of the limit
   // (decay), 1.17 per step at 1.02 (growth by ~500 in 40 steps). The amplitude (10 nm against a static
   // overlap of 0.77 mm) stays far inside the linear range, so the no-tension clip never acts.
-  EXPECT_LT(late_amplitude(0.97), 1e-3);
-  EXPECT_LT(late_amplitude(0.995), 1.0);
-  EXPECT_GT(late_amplitude(1.02), 100.0);
+  EXPECT_LT(late_amplitude(0.97, "lagged"), 1e-3);
+  EXPECT_LT(late_amplitude(0.995, "lagged"), 1.0);
+  EXPECT_GT(late_amplitude(1.02, "lagged"), 100.0);
+}
+
+TEST(StepLimit, IsTheEnginesStabilityLimitForADampedContactUnderThePredictedScheme) {
+  // The roots of L^3 + (h^2 + 3 zeta h - 2) L^2 + (1 - 4 zeta h) L + zeta h at zeta = 0.2155 (model_terms.cpp):
+  // modulus 0.90 per step at 0.97 of its limit, 0.98 at 0.995, 1.07 at 1.02 and 1.18 at 1.05 (over the ~50
+  // steps to the late window: 6e-3, 0.4, 28 and 4e3).
+  EXPECT_LT(late_amplitude(0.97, "predicted"), 2e-2);
+  EXPECT_LT(late_amplitude(0.995, "predicted"), 1.0);
+  EXPECT_GT(late_amplitude(1.02, "predicted"), 10.0);
+  EXPECT_GT(late_amplitude(1.05, "predicted"), 1e3);
 }
 
 }  // namespace

@@ -465,7 +465,8 @@ ObliqueOutcome oblique_impact_reference(double r, double vt, double vn, double r
       const double t = (k + 0.5) * h, overlap = impact.overlap(t), lever = r - 0.5 * overlap;
       // As the step computes a floor contact: n = (0, -1), t = (1, 0), vs = -vx - ω L, the disk gets -fs along x
       // and the torque -fs L.
-      const ContactForce f = spring_dashpot_coulomb(law, c, overlap, -impact.overlap_rate(t), -vx - w * lever, h);
+      const double vs = -vx - w * lever;
+      const ContactForce f = spring_dashpot_coulomb(law, c, overlap, -impact.overlap_rate(t), vs, vs * h);
       vx -= h * f.fs / m;
       w -= h * f.fs * lever / inertia;
     }

@@ -63,7 +63,7 @@ Checkpoint real_checkpoint() {
 // Byte offsets of the fields of an encoded checkpoint, from the format in checkpoint.h.
 struct Layout {
   std::size_t format = 0, version = 0, name = 0, hash = 0, segment_count = 0;
-  std::size_t arrays[9] = {};  // the counts of x y vx vy angle omega radius fixed alive
+  std::size_t arrays[12] = {};  // the counts of x y vx vy angle omega radius fixed alive vx_step vy_step omega_step
   std::size_t pairs = 0, walls = 0, observers = 0;
   std::vector<std::size_t> observer_lengths;  // name and bytes length fields
   std::size_t end = 0;
@@ -84,9 +84,9 @@ Layout layout(const Checkpoint& c) {
   l.segment_count = o;
   o += 8;
   const std::size_t n = c.x.size();
-  for (int k = 0; k < 9; ++k) {
+  for (int k = 0; k < 12; ++k) {
     l.arrays[k] = o;
-    o += 8 + (k < 7 ? 8 * n : n);
+    o += 8 + (k < 7 || k > 8 ? 8 * n : n);
   }
   l.pairs = o;
   o += 8 + 16 * c.pairs.size();
@@ -316,13 +316,16 @@ TEST(Checkpoint, OtherFormatsAreRefusedSayingWhich) {
   put_u32(v1, 28, 1);
   const std::string why1 = refusal(v1);
   EXPECT_TRUE(starts_with(why1, "run/x.ckpt: checkpoint format 1 (an older debrisbox's")) << why1;
-  EXPECT_NE(why1.find("reads format 3 only"), std::string::npos) << why1;
+  EXPECT_NE(why1.find("reads format 4 only"), std::string::npos) << why1;
   std::string v2 = bytes;  // 0.4.0's: its energy ledger has no rolling-resistance term
   put_u32(v2, 28, 2);
   EXPECT_TRUE(starts_with(refusal(v2), "run/x.ckpt: checkpoint format 2 (an older debrisbox's")) << refusal(v2);
-  std::string v4 = bytes;
-  put_u32(v4, 28, 4);
-  EXPECT_TRUE(starts_with(refusal(v4), "run/x.ckpt: checkpoint format 4 (a newer debrisbox's)")) << refusal(v4);
+  std::string v3 = bytes;  // 0.5.0's: no velocities at the step
+  put_u32(v3, 28, 3);
+  EXPECT_TRUE(starts_with(refusal(v3), "run/x.ckpt: checkpoint format 3 (an older debrisbox's")) << refusal(v3);
+  std::string v5 = bytes;
+  put_u32(v5, 28, 5);
+  EXPECT_TRUE(starts_with(refusal(v5), "run/x.ckpt: checkpoint format 5 (a newer debrisbox's)")) << refusal(v5);
 }
 
 TEST(Checkpoint, TrailingBytesAreRefused) {
