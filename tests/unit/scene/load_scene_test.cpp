@@ -1,5 +1,8 @@
-// Scene loader: valid scenes land in the struct, malformed scenes give SceneError with the exact
-// JSON path and a message that says what to fix, overrides, canonical JSON.
+// Scene loader (src/scene/load_scene.h): valid scenes land in the struct, malformed scenes give SceneError with the
+// exact JSON path and a message that says what to fix, overrides as the loader applies and validates them, canonical
+// JSON. (The JSON reads themselves: json_reader_test.cpp; the override syntax and pointers: scene_json_test.cpp.)
+#include "scene/load_scene.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,8 +17,6 @@
 #include <unistd.h>
 
 #include "common/scene_error.h"
-#include "scene/json_reader.h"
-#include "scene/load_scene.h"
 
 namespace debrisbox {
 namespace {
@@ -56,16 +57,6 @@ SceneError load_error(const std::string& text, const std::vector<Override>& over
     return e;
   }
   ADD_FAILURE() << "expected a SceneError, the scene loaded";
-  return SceneError("", "<no error>", "", "");
-}
-
-SceneError override_error(const std::string& text) {
-  try {
-    parse_override(text);
-  } catch (const SceneError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "expected a SceneError from parse_override(\"" << text << "\")";
   return SceneError("", "<no error>", "", "");
 }
 
@@ -899,33 +890,6 @@ TEST(SceneErrors, LongFoundValueIsTruncated) {
 
 // ---- overrides ---------------------------------------------------------------------------------
 
-TEST(SceneOverrides, ParseSplitsAtFirstEquals) {
-  const Override o = parse_override("/description=a=b");
-  EXPECT_EQ(o.pointer, "/description");
-  EXPECT_EQ(o.value, "a=b");
-}
-
-TEST(SceneOverrides, BadSyntaxWithoutEquals) {
-  const SceneError e = override_error("/contact/particle_particle/mu");
-  EXPECT_EQ(e.file(), "");
-  EXPECT_EQ(e.json_path(), "--set");
-  EXPECT_EQ(e.expected(), "/json/pointer=value");
-  EXPECT_EQ(e.found(), "\"/contact/particle_particle/mu\"");
-}
-
-TEST(SceneOverrides, BadSyntaxWithoutLeadingSlash) {
-  const SceneError e = override_error("contact/particle_particle/mu=0.3");
-  EXPECT_EQ(e.json_path(), "--set");
-  EXPECT_EQ(e.expected(), "/json/pointer=value");
-  EXPECT_CONTAINS(e.found(), "contact/particle_particle/mu=0.3");
-}
-
-TEST(SceneOverrides, BadPointerEscape) {
-  const SceneError e = override_error("/a~2b=1");
-  EXPECT_EQ(e.json_path(), "--set");
-  EXPECT_CONTAINS(e.expected(), "/json/pointer=value");
-}
-
 TEST(SceneOverrides, SetNumber) {
   const Scene s = load_scene_text(kMinimal, "o.json", {parse_override("/contact/particle_particle/mu=0.3")});
   EXPECT_DOUBLE_EQ(s.particle_particle.mu, 0.3);
@@ -1069,33 +1033,6 @@ TEST(SceneCanonical, ContainsDefaultsAndReloadsToItself) {
   EXPECT_FALSE(c.contains("domain"));
   const Scene again = load_scene_text(s.canonical_json, "elsewhere.json");
   EXPECT_EQ(again.canonical_json, s.canonical_json);
-}
-
-// ---- JsonReader helpers ------------------------------------------------------------------------
-
-TEST(JsonReader, EditDistance) {
-  EXPECT_EQ(JsonReader::edit_distance("kn_", "kn"), 1u);
-  EXPECT_EQ(JsonReader::edit_distance("kitten", "sitting"), 3u);
-  EXPECT_EQ(JsonReader::edit_distance("", "abc"), 3u);
-  EXPECT_EQ(JsonReader::edit_distance("same", "same"), 0u);
-  EXPECT_EQ(JsonReader::edit_distance("edn", "end"), 1u);  // adjacent swap is one edit
-}
-
-TEST(JsonReader, SuggestOnlyWhenClose) {
-  const std::vector<std::string_view> keys = {"kn", "ks", "mu", "eta_n", "eta_s", "restitution"};
-  EXPECT_EQ(JsonReader::suggest("kn_", keys), "kn");
-  EXPECT_EQ(JsonReader::suggest("KN", keys), "kn");
-  EXPECT_EQ(JsonReader::suggest("restitucion", keys), "restitution");
-  EXPECT_EQ(JsonReader::suggest("resitution", keys), "restitution");
-  EXPECT_EQ(JsonReader::suggest("edn", {"dt", "end", "output_interval"}), "end");
-  EXPECT_FALSE(JsonReader::suggest("friction", keys).has_value());
-  EXPECT_FALSE(JsonReader::suggest("zz", keys).has_value());
-}
-
-TEST(JsonReader, EscapesPointerTokens) {
-  EXPECT_EQ(JsonReader::escape_token("a/b~c"), "a~1b~0c");
-  const SceneError e = load_error(R"({"a/b": 1})");
-  EXPECT_EQ(e.json_path(), "/a~1b");
 }
 
 }  // namespace

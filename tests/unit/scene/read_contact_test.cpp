@@ -1,6 +1,10 @@
-// Materials and pair laws in a scene (contact.materials, contact.pairs, and the `material` of list entries, the
-// generator, its boulders and walls): what the loader resolves, and what it refuses, each at its JSON path with
-// the declared names and the nearest one suggested.
+// The contact block (src/scene/read_contact.h): its two default classes read directly (the damping models, the
+// particle-wall default and what it writes into the effective JSON), then materials and pair laws in a scene
+// (contact.materials, contact.pairs, and the `material` of list entries, the generator, its boulders and walls):
+// what the loader resolves, and what it refuses, each at its JSON path with the declared names and the nearest
+// one suggested.
+#include "scene/read_contact.h"
+
 #include <gtest/gtest.h>
 
 #include <string>
@@ -9,9 +13,96 @@
 
 #include "common/scene_error.h"
 #include "scene/load_scene.h"
+#include "unit/support/expect.h"
 
 namespace debrisbox {
 namespace {
+
+using test_support::scene_error_of;
+
+// ---- read_contact, read_material_names and read_material on a JSON tree ---------------------------
+
+// The contact block `contact` read into `s` (whose walls say whether particle_wall is required); the effective
+// JSON it writes lands in `out`.
+void read_contact_json(const std::string& contact, Scene& s, nlohmann::json& out) {
+  static const std::string file = "c.json";
+  const nlohmann::json in = nlohmann::json::parse(R"({"contact": )" + contact + "}");
+  JsonReader root(in, file, "", &out);
+  root.expect_object({"contact"});
+  read_contact(root, s);
+}
+
+TEST(ReadContact, EachClassHasExactlyOneDampingModel) {
+  Scene s;
+  nlohmann::json out;
+  read_contact_json(R"({"particle_particle": {"kn": 1e6, "ks": 5e5, "mu": 0.5, "eta_n": 40, "eta_s": 3},
+                        "particle_wall": {"kn": 2e6, "ks": 0, "mu": 0, "restitution": 1, "rolling_resistance": 1}})",
+                    s, out);
+  EXPECT_EQ(s.particle_particle.damping, InteractionClass::Damping::coefficients);
+  EXPECT_EQ(s.particle_particle.eta_n, 40.0);
+  EXPECT_EQ(s.particle_particle.eta_s, 3.0);
+  EXPECT_EQ(s.particle_particle.rolling_resistance, 0.0) << "absent: the paper's law";
+  EXPECT_EQ(s.particle_wall.damping, InteractionClass::Damping::restitution);
+  EXPECT_EQ(s.particle_wall.restitution, 1.0) << "(0, 1] includes 1";
+  EXPECT_EQ(s.particle_wall.rolling_resistance, 1.0) << "[0, 1] includes 1";
+  const auto refusal = [](const std::string& pp) {
+    Scene scene;
+    nlohmann::json o;
+    return scene_error_of([&] { read_contact_json(R"({"particle_particle": )" + pp + "}", scene, o); });
+  };
+  const SceneError neither = refusal(R"({"kn": 1e6, "ks": 5e5, "mu": 0.5})");
+  EXPECT_EQ(neither.json_path(), "/contact/particle_particle");
+  EXPECT_EQ(neither.found(), "neither");
+  EXPECT_EQ(refusal(R"({"kn": 1e6, "ks": 5e5, "mu": 0.5, "eta_n": 1})").json_path(), "/contact/particle_particle/eta_s")
+      << "eta_n without eta_s";
+  EXPECT_EQ(refusal(R"({"kn": 1e6, "ks": 5e5, "mu": 0.5, "restitution": 0})").json_path(),
+            "/contact/particle_particle/restitution");
+  EXPECT_EQ(refusal(R"({"kn": 0, "ks": 5e5, "mu": 0.5, "restitution": 0.5})").json_path(), "/contact/particle_particle/kn");
+  EXPECT_EQ(refusal(R"({"kn": 1e6, "ks": 5e5, "mu": 0.5, "restitution": 0.5, "rolling_resistance": 1.5})").json_path(),
+            "/contact/particle_particle/rolling_resistance");
+}
+
+TEST(ReadContact, WithoutWallsParticleWallIsACopyOfParticleParticleWrittenOut) {
+  Scene s;
+  nlohmann::json out;
+  read_contact_json(R"({"particle_particle": {"kn": 1e6, "ks": 5e5, "mu": 0.5, "restitution": 0.5}})", s, out);
+  EXPECT_EQ(s.particle_wall.kn, 1e6);
+  EXPECT_EQ(s.particle_wall.restitution, 0.5);
+  EXPECT_EQ(out["contact"]["particle_wall"],
+            nlohmann::json::parse(R"({"kn": 1e6, "ks": 5e5, "mu": 0.5, "rolling_resistance": 0, "restitution": 0.5})"));
+  EXPECT_EQ(out["contact"]["particle_wall"], out["contact"]["particle_particle"]) << "the defaults filled in alike";
+  Scene walled;
+  walled.walls.push_back(Wall{});
+  nlohmann::json o;
+  const SceneError e = scene_error_of(
+      [&] { read_contact_json(R"({"particle_particle": {"kn": 1e6, "ks": 5e5, "mu": 0.5, "restitution": 0.5}})", walled, o); });
+  EXPECT_EQ(e.json_path(), "/contact/particle_wall");
+  EXPECT_CONTAINS(e.expected(), "(required because the scene has walls)");
+}
+
+TEST(ReadContact, MaterialNamesAreReadAheadAndAMaterialIsItsRow) {
+  const std::string file = "m.json";
+  EXPECT_TRUE(read_material_names(nlohmann::json::parse(R"({"time": {}})"), file).empty()) << "no contact block";
+  EXPECT_TRUE(read_material_names(nlohmann::json::parse(R"({"contact": 3})"), file).empty()) << "read_contact says why";
+  EXPECT_TRUE(read_material_names(nlohmann::json::parse(R"({"contact": {}})"), file).empty());
+  const std::vector<std::string> names =
+      read_material_names(nlohmann::json::parse(R"({"contact": {"materials": ["sand", "steel"]}})"), file);
+  EXPECT_EQ(names, (std::vector<std::string>{"sand", "steel"}));
+  const SceneError bad = scene_error_of(
+      [&] { read_material_names(nlohmann::json::parse(R"({"contact": {"materials": ["sand", "sand"]}})"), file); });
+  EXPECT_EQ(bad.file(), "m.json");
+  EXPECT_EQ(bad.json_path(), "/contact/materials/1");
+
+  const nlohmann::json disk = nlohmann::json::parse(R"({"material": "steel"})"), plain = nlohmann::json::object();
+  JsonReader with(disk, file, "/particles/list/0"), without(plain, file, "/particles/list/1");
+  with.expect_object({"material"});
+  without.expect_object({"material"});
+  EXPECT_EQ(read_material(with, names), 2);
+  EXPECT_EQ(read_material(without, names), 0) << "absent: the default classes";
+  EXPECT_EQ(scene_error_of([&] { read_material(with, {"sand"}); }).json_path(), "/particles/list/0/material");
+}
+
+// ---- through the loader -----------------------------------------------------------------------------
 
 const std::string kClass = R"({"kn": 1e6, "ks": 5e5, "mu": 0.5, "restitution": 0.5})";
 
