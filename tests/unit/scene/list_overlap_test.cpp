@@ -2,6 +2,8 @@
 // "accept" loads a heap whose overlaps stay within min(/watchdog/max_overlap_ratio, 1.9) of the smaller radius.
 // The default never changes a scene's hash, given or not. list_overlaps() (src/scene/list_overlap.h) against a
 // brute-force O(n^2) scan of a random heap.
+#include "scene/list_overlap.h"
+
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -21,7 +23,6 @@
 
 #include "app/chain/scene_plan.h"
 #include "common/scene_error.h"
-#include "scene/list_overlap.h"
 #include "scene/load_scene.h"
 
 namespace debrisbox {

@@ -1,6 +1,8 @@
-// particles.from_file (docs/scene-format.md): the disks of a state CSV or a LAMMPS dump after the listed ones
-// and before the generated ones, moved by the offset, under the scene's limits and overlaps policy, with the
-// file's content in the scene's hash.
+// particles.from_file (src/scene/read_particle_file.h, docs/scene-format.md), through the loader: the disks of a
+// state CSV or a LAMMPS dump after the listed ones and before the generated ones, moved by the offset, under the
+// scene's limits and overlaps policy, with the file's content in the scene's hash.
+#include "scene/read_particle_file.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
