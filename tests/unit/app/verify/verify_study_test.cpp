@@ -1,7 +1,7 @@
-// One scene's study of `debrisbox verify` reduced to numbers (src/app/verify/verify_study.h), from hand-made run
-// records of one quantity, the run-out: seeds 10, 12, 14 m (the reference 10 m; spread 2 m), the reference's
-// perturbed copies 10.3 and 9.9 m, and variants Δt x2 (10.5 m), Δt x4 (11 m), Kn x0.3 (9.8 m). Every statistic,
-// each verdict, the perturbations' median and the advice, worked out by hand below.
+// One scene's study of `debrisbox verify` reduced to numbers (src/app/verify/verify_study.h), from the hand-made run
+// records of study_fixture.h (one quantity, the run-out: seeds 10, 12, 14 m, perturbed copies 10.3 and 9.9 m,
+// variants Δt x2, x4 and Kn x0.3). Every statistic, each verdict, the perturbations' median and the advice, worked
+// out by hand below.
 #include "app/verify/verify_study.h"
 
 #include <gtest/gtest.h>
@@ -10,37 +10,15 @@
 #include <string>
 #include <vector>
 
+#include "unit/app/verify/study_fixture.h"
+
 namespace debrisbox {
 namespace {
 
-RunRecord done(double runout, double cpu) {
-  RunRecord r;
-  r.status = 0;
-  r.measures.quantities = {{"runout", runout}};
-  r.measures.cpu_s = cpu;
-  r.measures.energy_residual = 0.01;
-  r.measures.max_overlap_ratio = 0.05;
-  return r;
-}
+using verify_test::done;
 
-SceneStudyPlan plan() {
-  SceneStudyPlan p;
-  p.file = "scenes/flow.json";
-  p.name = "flow";
-  p.dt = 1e-3;
-  p.allowed_dt = 4e-3;
-  p.variants = {VariantSpec{"dt_x2", 2.0, 1.0, 2e-3, {}}, VariantSpec{"dt_x4", 4.0, 1.0, 4e-3, {}},
-                VariantSpec{"kn_x0.3", 1.0, 0.3, 1e-3 / std::sqrt(0.3), {}}};
-  return p;
-}
-
-SceneRuns runs() {
-  SceneRuns r;
-  r.seeds = {done(10, 10), done(12, 12), done(14, 14)};
-  r.perturbations = {done(10.3, 11), done(9.9, 13)};
-  r.variants = {done(10.5, 6), done(11, 3), done(9.8, 4)};
-  return r;
-}
+SceneStudyPlan plan() { return verify_test::study_plan(); }
+SceneRuns runs() { return verify_test::study_runs(); }
 
 TEST(VerifyStudy, EachQuantityHasItsReferenceSeedSpreadAndPerturbationSpread) {
   const SceneStudy s = study_scene(plan(), runs());
