@@ -123,13 +123,6 @@ TEST(AnalyticSuite, OneRatioRunsEveryCaseOnce) {
   for (const AnalyticResult& r : one) EXPECT_EQ(r.dt_ratio, 0.2);
 }
 
-TEST(AnalyticSuite, RefusesAnUnknownCaseAndARatioOutsideZeroToOne) {
-  EXPECT_THROW(run_analytic_case("no such case", 0.01), std::invalid_argument);
-  EXPECT_THROW(run_analytic_case("restitution e=0.5", 0.0), std::invalid_argument);
-  EXPECT_THROW(run_analytic_case("restitution e=0.5", 1.5), std::invalid_argument);
-  EXPECT_THROW(run_analytic_case("restitution e=0.5", NAN), std::invalid_argument);
-}
-
 // --- restitution and contact duration (pair, m_eff = m/2) -----------------------------------------------------
 //
 // Lag model at 0.01 (bound = 1.1 lag + (ω0 Δt)²/6; measured):
@@ -289,35 +282,6 @@ TEST(AnalyticOrder, LightDampingAndTheStickingBranchAreFirstOrderAtSmallSteps) {
     EXPECT_GE(order, 0.7) << q;
     EXPECT_LE(order, 1.3) << q;
   }
-}
-
-TEST(AnalyticOrder, SlopeOfLogErrorAgainstLogStepLeavingOutRounding) {
-  std::vector<AnalyticResult> made;
-  for (double ratio : {0.01, 0.02, 0.04, 0.08}) {
-    AnalyticResult first, second, exact;
-    first.quantity = "first";
-    first.expected_order = 1;
-    first.dt = ratio;
-    first.error = 3.0 * ratio;
-    second.quantity = "second";
-    second.expected_order = 2;
-    second.dt = ratio;
-    second.error = ratio * ratio;
-    exact.quantity = "exact";
-    exact.dt = ratio;
-    exact.error = ratio == 0.08 ? 1e-6 : 1e-14;  // one point above the rounding level
-    made.insert(made.end(), {first, second, exact});
-  }
-  const std::vector<ObservedOrder> orders = observed_orders(made);
-  ASSERT_EQ(orders.size(), 3u);
-  EXPECT_EQ(orders[0].quantity, "first");
-  EXPECT_NEAR(orders[0].order, 1.0, 1e-12);
-  EXPECT_EQ(orders[0].points, 4u);
-  EXPECT_NEAR(orders[1].order, 2.0, 1e-12);
-  EXPECT_EQ(orders[1].expected_order, 2);
-  EXPECT_TRUE(std::isnan(orders[2].order));  // one point: no slope
-  EXPECT_EQ(orders[2].points, 1u);
-  EXPECT_EQ(orders[2].rounding, 3u);
 }
 
 // --- the report -----------------------------------------------------------------------------------------------

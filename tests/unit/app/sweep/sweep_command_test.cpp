@@ -1,25 +1,21 @@
 // `debrisbox sweep` (src/app/sweep/sweep_command.h): every refusal before any run starts (exit 2: no such scene,
 // a malformed or empty --set, a prefix naming no scene of the chain, --jobs or --seeds below 1, --seeds for a scene
-// without a generator, a folder in use), and the runs themselves.
-//
-// A sweep runs this program's own file (/proc/self/exe) once per run; in a unit test that file is the test binary.
-// So that such a run can never run the tests again, the guard below ends any process of the test binary started
-// as a sweep's run (its arguments hold --no-render, which no test run has) at once, with exit status 99 and an
-// error line. A sweep whose runs all fail that way shows what it does with failed runs: each row's exit status and
-// message in sweep.csv, each run's log.txt, and exit 1. (Successful runs: tests/scenes/sweep_test.cpp, with the
-// real program.)
+// without a generator, a folder in use), and what it does with runs that fail: here every run is the test binary,
+// which unit/support/sweep_child_guard.h ends at once with a known error, so each row has its exit status and
+// message in sweep.csv, each run its log.txt, and the sweep exits 1. (Successful runs: tests/scenes/sweep_test.cpp,
+// with the real program.)
 #include "app/sweep/sweep_command.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <string>
 
 #include "app/exit_status.h"
 #include "app/run/output_folder.h"
 #include "unit/support/expect.h"
+#include "unit/support/sweep_child_guard.h"
 #include "unit/support/temp_dir.h"
 
 namespace debrisbox {
@@ -30,19 +26,6 @@ using test_support::read_text;
 using test_support::stderr_of;
 using test_support::TempDir;
 using test_support::write_text;
-
-constexpr int kChildGuardStatus = 99;
-
-// Before main(): a test binary started as a sweep's run ends here (see above).
-const bool kChildGuard = [] {
-  const std::string cmdline = read_text("/proc/self/cmdline");
-  if (cmdline.find(std::string("--no-render") + '\0') != std::string::npos) {
-    std::printf("error: the unit test binary was started as a sweep's run\n");
-    std::fflush(stdout);
-    ::_exit(kChildGuardStatus);
-  }
-  return true;
-}();
 
 const char* const kDrop = R"({"particles": {"list": [{"position": [0, 0.5], "radius": 0.1}]},
     "geometry": {"walls": [{"name": "floor", "points": [[-3, 0], [3, 0]]}]},
@@ -68,7 +51,6 @@ std::string refusal(const SweepOptions& o, int& status) {
 }
 
 TEST(SweepCommand, ABadSceneOrSetIsRefusedBeforeAnyRun) {
-  ASSERT_TRUE(kChildGuard);
   TempDir dir("sweep_command");
   int status = -1;
   SweepOptions missing = options(dir, {"/time/dt=1e-4,2e-4"});
@@ -117,6 +99,7 @@ TEST(SweepCommand, AFolderInUseIsRefused) {
 }
 
 TEST(SweepCommand, FailedRunsAreRowsWithTheirStatusAndMessageAndTheSweepExitsOne) {
+  ASSERT_TRUE(test_support::sweep_child_guard_installed());
   TempDir dir("sweep_command");
   SweepOptions o = options(dir, {"/time/dt=1e-4,2e-4", "/description=a,b"});
   o.jobs = 2;
@@ -126,12 +109,13 @@ TEST(SweepCommand, FailedRunsAreRowsWithTheirStatusAndMessageAndTheSweepExitsOne
   const std::string text = read_text(fs::path(o.output_dir) / "sweep.csv");
   EXPECT_CONTAINS(text, "\nrun,/time/dt,/description,seed,exit_status,wall_time_s,particle_steps_per_s,message\n");
   EXPECT_CONTAINS(text.substr(0, text.find('\n')), "grid /time/dt (2) x /description (2), 1 seed per point, 4 runs");
-  for (const char* row : {"\nrun-000,1e-4,a,,99,", "\nrun-001,1e-4,b,,99,", "\nrun-002,2e-4,a,,99,", "\nrun-003,2e-4,b,,99,"}) {
-    EXPECT_CONTAINS(text, row);
+  const std::string failed = std::to_string(test_support::kSweepChildGuardStatus) + ",";
+  for (const std::string row : {"\nrun-000,1e-4,a,,", "\nrun-001,1e-4,b,,", "\nrun-002,2e-4,a,,", "\nrun-003,2e-4,b,,"}) {
+    EXPECT_CONTAINS(text, row + failed);
   }
-  EXPECT_CONTAINS(text, ",the unit test binary was started as a sweep's run\n") << "each run's error line";
+  EXPECT_CONTAINS(text, "," + std::string(test_support::kSweepChildGuardError) + "\n") << "each run's error line";
   EXPECT_EQ(read_text(fs::path(o.output_dir) / "run-002" / "log.txt"),
-            "error: the unit test binary was started as a sweep's run\n");
+            "error: " + std::string(test_support::kSweepChildGuardError) + "\n");
 }
 
 }  // namespace
