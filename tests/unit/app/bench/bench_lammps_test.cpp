@@ -50,7 +50,7 @@ TEST(BenchLammps, BadOptionsAndAMissingLammpsAreRefused) {
   EXPECT_EQ(status, 2);
   const ScopedEnv path("PATH", dir.path().string());
   EXPECT_EQ(stderr_of(status, [&] { return bench_vs_lammps(pile_of_ten()); }),
-            "error: bench --vs-lammps: lmp (LAMMPS) is not on PATH: install Debian's lammps package (README, Set-up)\n");
+            "error: bench --vs-lammps: lmp (LAMMPS) is not on PATH: install Debian's lammps package (README, command 2)\n");
   EXPECT_EQ(status, 2);
 }
 

@@ -1,6 +1,6 @@
-// LAMMPS as `bench --vs-lammps` runs it (src/app/bench/lammps_process.h): programs found on a PATH, the loop time and
-// version read from a log, the programs refused when missing, and a run of a stand-in `lmp` (a shell script that
-// writes the log LAMMPS would) on one core and, through a stand-in `mpirun`, on two ranks.
+// LAMMPS as `bench --vs-lammps` runs it (src/app/bench/lammps_process.h): the loop time and version read from a log,
+// the programs refused when missing from PATH, and a run of a stand-in `lmp` (a shell script that writes the log
+// LAMMPS would) on one core and, through a stand-in `mpirun`, on two ranks.
 #include "app/bench/lammps_process.h"
 
 #include <gtest/gtest.h>
@@ -26,17 +26,6 @@ void write_program(const fs::path& file, const std::string& script) {
   fs::permissions(file, fs::perms::owner_all);
 }
 
-TEST(LammpsProcess, AProgramIsTheFirstExecutableOfItsNameOnThePath) {
-  TempDir dir("lammps_process");
-  write_text(dir / "a" / "lmp", "not executable");
-  write_program(dir / "b" / "lmp", "#!/bin/sh\n");
-  write_program(dir / "c" / "lmp", "#!/bin/sh\n");
-  const std::string path = (dir / "a").string() + ":" + (dir / "b").string() + ":" + (dir / "c").string();
-  EXPECT_EQ(find_on_path("lmp", path), dir / "b" / "lmp");
-  EXPECT_FALSE(find_on_path("mpirun", path));
-  EXPECT_FALSE(find_on_path("lmp", ""));
-}
-
 TEST(LammpsProcess, TheLastLoopTimeAndTheVersionAreReadFromTheLog) {
   const std::string log = "LAMMPS (29 Sep 2021 - Update 2)\nLoop time of 0.5 on 1 procs for 10 steps with 4 atoms\n"
                           "...\nLoop time of 2.25 on 2 procs for 1000 steps with 1200 atoms\n\nTotal wall time: 0:00:03\n";
@@ -56,7 +45,7 @@ TEST(LammpsProcess, MissingProgramsAreNamed) {
   LammpsPrograms programs;
   {
     const ScopedEnv path("PATH", dir.path().string());
-    EXPECT_EQ(find_lammps_programs(programs), "lmp (LAMMPS) is not on PATH: install Debian's lammps package (README, Set-up)");
+    EXPECT_EQ(find_lammps_programs(programs), "lmp (LAMMPS) is not on PATH: install Debian's lammps package (README, command 2)");
   }
   write_program(dir / "lmp", "#!/bin/sh\n");
   const ScopedEnv path("PATH", dir.path().string());
