@@ -1,5 +1,5 @@
-// The head's overturning (src/analysis/head_overturn.h, head_overturn_series.h): rotation and turnover on
-// states whose answers are known by construction.
+// The head's overturning (src/analysis/head_overturn.h): rotation and turnover on states whose answers are known by
+// construction. (The series a run records of them: observers/head_overturn_series_test.cpp.)
 #include "analysis/head_overturn.h"
 
 #include <gtest/gtest.h>
@@ -7,7 +7,6 @@
 #include <stdexcept>
 #include <vector>
 
-#include "observers/head_overturn_series.h"
 #include "synthetic_states.h"
 
 namespace debrisbox {
@@ -211,32 +210,6 @@ TEST(HeadTurnover, AOneLayerHeadIsAllBedLayer) {
   wrong = fresh(s);
   wrong.entered.pop_back();
   EXPECT_THROW(update_head_zones(s, plain(), all_of(s), kBedGap, wrong), std::invalid_argument);
-}
-
-TEST(HeadOverturnSeries, ARestoredSeriesContinuesAsTheUninterruptedOne) {
-  ParticleState s = two_layers();
-  for (std::size_t i = 0; i < s.size(); ++i) s.vx[i] = 2.0 + s.y[i];
-  HeadOverturnSeries run(100);
-  run.record(0.0, s, plain(), {1, 0});
-  BinaryWriter saved;
-  run.save(saved);
-  HeadOverturnSeries resumed(100);
-  BinaryReader in(saved.bytes(), "test");
-  resumed.restore(in);
-  EXPECT_TRUE(in.at_end());
-  for (int i = 10; i < 20; ++i) {  // the top laid down ahead, as in ATopLaidDownAtTheFrontGivesShareOne
-    s.x[i] += 10.0;
-    s.y[i] = 0.5;
-  }
-  run.record(0.05, s, plain(), {1, 0});
-  resumed.record(0.05, s, plain(), {1, 0});
-  EXPECT_EQ(run.csv(), resumed.csv());
-  EXPECT_EQ(run.summary(), resumed.summary());
-  EXPECT_EQ(run.summary()["laid_down"], 10);
-  EXPECT_EQ(run.summary()["caterpillar_index"], 1.0);
-  EXPECT_EQ(run.summary()["through_index"], 0.0);
-  EXPECT_EQ(run.summary()["moving_rows"], 2);
-  EXPECT_NE(run.csv().find("0.050000,20,"), std::string::npos) << run.csv();
 }
 
 }  // namespace

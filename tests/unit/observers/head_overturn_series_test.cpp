@@ -8,6 +8,7 @@
 
 #include <stdexcept>
 
+#include "unit/analysis/synthetic_states.h"
 #include "unit/support/csv_rows.h"
 
 namespace debrisbox {
@@ -96,6 +97,41 @@ TEST(HeadOverturnSeries, ARestoredSeriesCountsOnFromWhereItWas) {
   for (HeadOverturnSeries* s : {&whole, &after}) s->record(2.0, slowed_with_one_laid_down(), kBed, kAlong);
   EXPECT_EQ(after.csv(), whole.csv());
   EXPECT_EQ(after.summary(), whole.summary());
+}
+
+// Two layers of ten disks of radius 0.5 on the bed (analysis/head_overturn_test.cpp's).
+ParticleState two_layers() {
+  ParticleState s;
+  for (int j = 0; j < 2; ++j) {
+    for (int i = 0; i < 10; ++i) analysis_fixtures::add(s, 0.5 + i, 0.5 + j, 0.5);
+  }
+  return s;
+}
+
+TEST(HeadOverturnSeries, ARestoredSeriesContinuesAsTheUninterruptedOne) {
+  ParticleState s = two_layers();
+  for (std::size_t i = 0; i < s.size(); ++i) s.vx[i] = 2.0 + s.y[i];
+  HeadOverturnSeries run(100);
+  run.record(0.0, s, analysis_fixtures::plain(), {1, 0});
+  BinaryWriter saved;
+  run.save(saved);
+  HeadOverturnSeries resumed(100);
+  BinaryReader in(saved.bytes(), "test");
+  resumed.restore(in);
+  EXPECT_TRUE(in.at_end());
+  for (int i = 10; i < 20; ++i) {  // the top laid down ahead, as in ATopLaidDownAtTheFrontGivesShareOne
+    s.x[i] += 10.0;
+    s.y[i] = 0.5;
+  }
+  run.record(0.05, s, analysis_fixtures::plain(), {1, 0});
+  resumed.record(0.05, s, analysis_fixtures::plain(), {1, 0});
+  EXPECT_EQ(run.csv(), resumed.csv());
+  EXPECT_EQ(run.summary(), resumed.summary());
+  EXPECT_EQ(run.summary()["laid_down"], 10);
+  EXPECT_EQ(run.summary()["caterpillar_index"], 1.0);
+  EXPECT_EQ(run.summary()["through_index"], 0.0);
+  EXPECT_EQ(run.summary()["moving_rows"], 2);
+  EXPECT_NE(run.csv().find("0.050000,20,"), std::string::npos) << run.csv();
 }
 
 TEST(HeadOverturnSeries, CorruptZonesAreRefused) {
