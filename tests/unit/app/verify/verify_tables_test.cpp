@@ -1,5 +1,5 @@
 // The two tables of `debrisbox verify` (src/app/verify/verify_tables.h) from the hand-made study of
-// study_fixture.h: a number as a cell, the variant columns of several scenes, scenes.csv's row per quantity and
+// study_fixture.h: the variant columns of several scenes, scenes.csv's row per quantity and
 // frontier.csv's row per variant, the perturbations' median last and without a verdict.
 #include "app/verify/verify_tables.h"
 
@@ -9,6 +9,7 @@
 #include <limits>
 #include <string>
 
+#include "common/format.h"
 #include "unit/app/verify/study_fixture.h"
 #include "unit/support/expect.h"
 
@@ -16,14 +17,6 @@ namespace debrisbox {
 namespace {
 
 using verify_test::flow_study;
-
-TEST(VerifyTables, ANumberIsNineDigitsEmptyForNaN) {
-  EXPECT_EQ(table_number(1.23456789012), "1.23456789");
-  EXPECT_EQ(table_number(std::numeric_limits<double>::quiet_NaN()), "");
-  EXPECT_EQ(table_number(std::numeric_limits<double>::infinity()), "inf");
-  EXPECT_EQ(table_number(-std::numeric_limits<double>::infinity()), "-inf");
-  EXPECT_EQ(table_number(0.0), "0");
-}
 
 TEST(VerifyTables, TheVariantColumnsAreEveryScenesInOrderOfFirstAppearance) {
   SceneStudy other = flow_study();
@@ -45,8 +38,9 @@ TEST(VerifyTables, ScenesCsvHasARowPerQuantityWithEachVariantsErrors) {
                        0),
             0u)
       << text;
-  const std::string p = table_number(s.quantities[0].perturbation_spread);
-  EXPECT_CONTAINS(text, "\nflow,runout,10,12,2,3," + p + ",3,0.15,10.5,0.25," + table_number(0.5 / std::stod(p)) + ",11,0.5,");
+  const double p = s.quantities[0].perturbation_spread;
+  EXPECT_CONTAINS(text, "\nflow,runout,10,12,2,3," + format_double(p, "%.9g") + ",3,0.15,10.5,0.25," +
+                            format_double(0.5 / p, "%.9g") + ",11,0.5,");
   SceneStudy missing = flow_study();
   missing.name = "without";
   missing.verdicts.erase(missing.verdicts.begin() + 2);  // no dt_x4
