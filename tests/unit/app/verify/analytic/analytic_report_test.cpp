@@ -1,6 +1,6 @@
 // What `debrisbox verify` leaves of its analytic part (src/app/verify/analytic/analytic_report.h), from made-up
-// results: analytic.csv with its quoted cells and "nan", analytic_order.csv with an empty order where none was
-// fitted, the error plot (no line for a quantity that is exact everywhere, reference slopes through the finest
+// results: analytic.csv with its quoted cells and "nan", analytic_order.csv with nan where no order was fitted,
+// the error plot (no line for a quantity that is exact everywhere, reference slopes through the finest
 // step's errors), the terminal tables, and the files written, a missing gnuplot costing only the plot.
 #include "app/verify/analytic/analytic_report.h"
 
@@ -52,12 +52,12 @@ TEST(AnalyticReport, TheCsvHasARowPerResultWithQuotedTextAndNan) {
   EXPECT_CONTAINS(csv, ",0.1,0.0001,0.5,nan,nan,0.25\n") << "drag at 0.1: no error";
 }
 
-TEST(AnalyticReport, TheOrderCsvLeavesTheOrderEmptyWhereNoneWasFitted) {
+TEST(AnalyticReport, TheOrderCsvSaysNanWhereNoOrderWasFitted) {
   const std::string csv = analytic_order_csv(observed_orders(results()));
   EXPECT_CONTAINS(csv, "\nquantity,expected_order,observed_order,points_used,points_at_rounding_level,note\n");
   EXPECT_CONTAINS(csv, "\nrestitution,1,1.0000,2,0,first order from the lagged dashpot\n");
-  EXPECT_CONTAINS(csv, "\nstack,0,,0,2,\n");
-  EXPECT_CONTAINS(csv, "\ndrag,1,,1,1,first order from the lagged dashpot\n");
+  EXPECT_CONTAINS(csv, "\nstack,0,nan,0,2,\n");
+  EXPECT_CONTAINS(csv, "\ndrag,1,nan,1,1,first order from the lagged dashpot\n");
 }
 
 TEST(AnalyticReport, ThePlotHasALinePerQuantityWithAnErrorAndBothReferenceSlopes) {
