@@ -20,10 +20,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The pid the holder wrote into the lock (its digits, without the line break), or "unknown".
 std::string read_pid(int fd) {
   char buf[32] = {};
   const ssize_t n = ::pread(fd, buf, sizeof buf - 1, 0);
-  return n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : std::string("unknown");
+  const std::string text = n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : std::string();
+  const std::string digits = text.substr(0, text.find_first_not_of("0123456789"));
+  return digits.empty() ? std::string("unknown") : digits;
 }
 
 // `.NAME.tmp.PID` or `.NAME.log.tmp.PID` of a process that no longer runs.

@@ -36,7 +36,7 @@ TEST(OutputFolder, ItIsCreatedAndLockedAgainstASecondRun) {
     EXPECT_EQ(e.file(), run.string());
     EXPECT_EQ(e.json_path(), "-o");
     EXPECT_EQ(e.expected(), "an output folder no other run is writing into");
-    EXPECT_CONTAINS(e.found(), "one in use by debrisbox process " + std::to_string(::getpid()));
+    EXPECT_CONTAINS(e.found(), "one in use by debrisbox process " + std::to_string(::getpid()) + " (wait for it");
   }
   EXPECT_NO_THROW(OutputFolder(run, false, true)) << "free again once the first is gone";
 }
