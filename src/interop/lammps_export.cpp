@@ -205,6 +205,13 @@ LammpsDeck export_lammps(const Scene& scene, const ParticleState& start, const f
   LammpsDeck deck;
   deck.approximations = walls.approximations;
   for (const std::string& d : law_differences(scene)) deck.approximations.push_back(d);
+  if (scene.integration.scheme == VelocityScheme::semi_implicit) {
+    deck.approximations.push_back(
+        "the velocity at the step: LAMMPS's granular styles take the half-step velocity v(t - dt/2) for the dashpots "
+        "and the Coulomb trial force (debrisbox's \"lagged\" scheme), this scene the semi-implicit one, so what the "
+        "dashpots shape differs at first order in dt (the restitution of e = 0.5 by 0.8 % at dt/dt_c = 0.053); "
+        "set integration.scheme to \"lagged\" to compare like with like");
+  }
   if (box.min.x != domain.min.x || box.min.y != domain.min.y || box.max.x != domain.max.x || box.max.y != domain.max.y) {
     deck.approximations.push_back("the box is the domain grown to hold the wall disks: a disk is removed at the box's "
                                   "edge, past the domain's");

@@ -458,17 +458,17 @@ TimeSettings read_time(const JsonReader& r) {
   return time;
 }
 
-// integration.scheme: absent = "predicted" (written into the effective JSON, so that the scheme is part of every
+// integration.scheme: absent = "semi_implicit" (written into the effective JSON, so that the scheme is part of every
 // scene's hash: the two give different results).
 IntegrationSettings read_integration(const JsonReader& r) {
   const JsonReader block = r.object_or_empty("integration", {"scheme"}, "an object {\"scheme\"}");
   IntegrationSettings out;
-  const std::string scheme = block.string_or("scheme", "predicted");
+  const std::string scheme = block.string_or("scheme", "semi_implicit");
   if (scheme == "lagged") {
     out.scheme = VelocityScheme::lagged;
-  } else if (scheme != "predicted") {
-    block.child("scheme").fail("\"predicted\" (the velocity at the step, second order) or \"lagged\" (half a step "
-                               "behind, first order)");
+  } else if (scheme != "semi_implicit") {
+    block.child("scheme").fail("\"semi_implicit\" (the velocity at the step, second order) or \"lagged\" (half a "
+                               "step behind, first order)");
   }
   return out;
 }

@@ -158,11 +158,12 @@ struct TimeSettings {
 // Where the velocity-dependent terms (the dashpots, the Coulomb slip's trial force, the water drag) take the
 // velocity at the step time t, which the leapfrog does not hold: it holds v(t - dt/2), the velocity the disks
 // moved with (sim/simulation.h, "The velocity at the step"; docs/model.md, "The velocity at the step").
-//   predicted  v(t - dt/2) + (v(t - dt/2) - v(t - 3dt/2)) / 2: second order (the default)
-//   lagged     v(t - dt/2): first order, as the paper's code of 1990 and LAMMPS's granular styles have it
-enum class VelocityScheme { predicted, lagged };
+//   semi_implicit  each contact's own spring-dashpot at the mean of the velocities before and after the step,
+//                  the other forces on its disks as at the last step: second order (the default)
+//   lagged         v(t - dt/2): first order, as the paper's code of 1990 and LAMMPS's granular styles have it
+enum class VelocityScheme { semi_implicit, lagged };
 struct IntegrationSettings {
-  VelocityScheme scheme = VelocityScheme::predicted;
+  VelocityScheme scheme = VelocityScheme::semi_implicit;
 };
 
 // Continue another scene's state at time `at` (or at its end), with this scene's own geometry and model.

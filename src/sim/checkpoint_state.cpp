@@ -24,7 +24,7 @@ Checkpoint make_checkpoint(const Simulation& sim, const std::string& scene_name,
   c.radius = s.radius;
   c.fixed = s.fixed;
   c.alive = s.alive;
-  if (sim.predicted()) {
+  if (sim.semi_implicit()) {
     c.vx_step = sim.step_vx();
     c.vy_step = sim.step_vy();
     c.omega_step = sim.step_omega();

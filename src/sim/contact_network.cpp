@@ -8,13 +8,18 @@ namespace debrisbox {
 namespace {
 
 // The normal force of a touching pair as the law gives it for this state (model/contact_law.h): the spring
-// and the normal dashpot at the relative normal velocity at the step (the scheme's), clipped at zero (no tension).
+// and the normal dashpot at the relative normal velocity at the step as the scheme takes it (semi-implicit: the
+// contact's own, from the velocity half a step on and its last force), clipped at zero (no tension).
 double pair_normal_force(const Simulation& sim, const PairSlot& c, double overlap, double nx, double ny) {
   const ParticleState& s = sim.state();
   const auto i = static_cast<std::size_t>(c.i), j = static_cast<std::size_t>(c.j);
   const std::vector<double>&vx = sim.step_vx(), &vy = sim.step_vy();
-  const double vn = (vx[j] - vx[i]) * nx + (vy[j] - vy[i]) * ny;
+  double vn = (vx[j] - vx[i]) * nx + (vy[j] - vy[i]) * ny;
   const double kn = sim.terms().pair_law(s.material[i], s.material[j]).law.kn;
+  if (sim.semi_implicit()) {
+    vn = semi_implicit_velocity(vn, c.contact.fn, kn * overlap, c.contact.eta_n, s.inv_mass[i] + s.inv_mass[j],
+                                0.5 * sim.terms().dt);
+  }
   return std::max(kn * overlap - c.contact.eta_n * vn, 0.0);
 }
 

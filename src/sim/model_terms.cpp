@@ -82,20 +82,16 @@ double ModelTerms::half_drag_factor(double r) const {
   return 0.5 * drag_coefficient(r) * (2.0 * r) * water->density;
 }
 
-// Central differences on the damped oscillator x'' = -w^2 x - 2 zeta w v are stable up to w dt = 2 f(zeta). With
-// the lagged velocity (v = (x_n - x_{n-1}) / dt) the characteristic polynomial is
-//   L^2 + (h^2 + 2 zeta h - 2) L + (1 - 2 zeta h),  h = w dt,
-// and with the predicted one (v = (3 x_n - 4 x_{n-1} + x_{n-2}) / (2 dt))
-//   L^3 + (h^2 + 3 zeta h - 2) L^2 + (1 - 4 zeta h) L + zeta h.
-// Both lose stability where a root leaves the unit circle through -1: h^2 + 4 zeta h - 4 = 0 for the lagged
-// velocity, h^2 + 8 zeta h - 4 = 0 for the predicted one, i.e. f = sqrt(1 + zeta^2) - zeta and
-// f = sqrt(1 + 4 zeta^2) - 2 zeta: the predicted scheme is as stable as the lagged one with twice the damping
-// (tests/unit/sim/model_terms_test.cpp checks both against the roots). At the paper's wall law (zeta 0.69) that
-// is 0.62 of the lagged critical step; undamped, both are 2 / w.
-double damped_stability_factor(double zeta, VelocityScheme scheme) {
-  const double z = scheme == VelocityScheme::predicted ? 2.0 * zeta : zeta;
-  return std::sqrt(1.0 + z * z) - z;
-}
+// Central differences on the damped oscillator x'' = -w^2 x - 2 zeta w v with the lagged velocity
+// (v = (x_n - x_{n-1}) / dt) have the characteristic polynomial L^2 + (h^2 + 2 zeta h - 2) L + (1 - 2 zeta h),
+// h = w dt, which loses stability where a root leaves the unit circle through -1: h^2 + 4 zeta h - 4 = 0, i.e.
+// w dt = 2 (sqrt(1 + zeta^2) - zeta). The semi-implicit scheme takes a lone contact's own dashpot at the mean
+// velocity over the step, stable up to the undamped w dt = 2 whatever zeta; but a disk with several contacts sees
+// the others' dashpots as they were at the last step, and in a model of a column of disks on a floor (the paper's
+// wall law, zeta 0.69) its limit stayed within a quarter of the lagged one, above it for short columns and
+// converging to it for tall ones. So the refusal keeps the lagged limit for both schemes; the hard test
+// (tests/hard/step_limit_test.cpp) settles a box at that limit, and sees it blow up beyond, under both.
+double damped_stability_factor(double zeta) { return std::sqrt(1.0 + zeta * zeta) - zeta; }
 
 StepLimit step_limit(const ModelTerms& terms, double m_min) {
   StepLimit s;
@@ -107,7 +103,7 @@ StepLimit step_limit(const ModelTerms& terms, double m_min) {
     s.k_max = std::max({s.k_max, p.law.kn, p.law.ks});
     s.zeta_max = std::max(s.zeta_max, class_zeta(p, m_min));
   }
-  s.critical = 2.0 * std::sqrt(m_min / s.k_max) * damped_stability_factor(s.zeta_max, terms.scheme);
+  s.critical = 2.0 * std::sqrt(m_min / s.k_max) * damped_stability_factor(s.zeta_max);
   s.safe_fraction = kSafeStepFraction;
   return s;
 }

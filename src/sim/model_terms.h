@@ -45,7 +45,7 @@ struct ModelTerms {
   std::optional<GlobalDamping> damping;
   Vec2d gravity;
   double dt = 0.0;
-  VelocityScheme scheme = VelocityScheme::predicted;  // where the velocity-dependent terms take the velocity
+  VelocityScheme scheme = VelocityScheme::semi_implicit;  // where the velocity-dependent terms take the velocity
 
   static ModelTerms from_scene(const Scene& scene);
 
@@ -66,7 +66,7 @@ struct ModelTerms {
 
 // The explicit-integration stability limit and the refusal rule (docs/model.md, "The time step").
 struct StepLimit {
-  double critical = 0.0;        // s, 2 sqrt(m_min / K_max) lowered for damping, as the scheme has it
+  double critical = 0.0;        // s, 2 sqrt(m_min / K_max) lowered for damping
   double safe_fraction = 0.0;   // dt must not exceed safe_fraction * critical
   double m_min = 0.0;           // kg
   double k_max = 0.0;           // N/m
@@ -79,9 +79,9 @@ struct StepLimit {
 // single-spring limit divided by ~4. 0.2 keeps that mode stable with margin for the dashpots.
 inline constexpr double kSafeStepFraction = 0.2;
 
-// The critical step of the damped linear contact over its undamped 2 sqrt(m / k), for the damping ratio zeta,
-// under each scheme (model_terms.cpp derives both).
-double damped_stability_factor(double zeta, VelocityScheme scheme);
+// The critical step of the damped linear contact over its undamped 2 sqrt(m / k), for the damping ratio zeta
+// (model_terms.cpp derives it and says why both schemes take it).
+double damped_stability_factor(double zeta);
 
 // Conservative with materials: the stiffest spring and the heaviest damping of any law (the default classes
 // and every pair), each at the lightest mobile disk, whichever materials they join.

@@ -32,7 +32,7 @@ Simulation::Simulation(ModelTerms terms, std::vector<WallSegment> segments, Part
   fx_.assign(state_.size(), 0.0);
   fy_.assign(state_.size(), 0.0);
   torque_.assign(state_.size(), 0.0);
-  if (predicted()) {  // no step before: the first one takes the state's velocities
+  if (semi_implicit()) {  // no step before: the first one takes the lagged scheme's velocities (starting_)
     step_vx_ = state_.vx;
     step_vy_ = state_.vy;
     step_omega_ = state_.omega;
@@ -135,7 +135,10 @@ struct Dissipation {
 // holds at most (mu fn)^2 / (2 ks) of the last touching step's fn (the Coulomb cap cut it back as fn fell),
 // an O(dt^2) leftover of the discrete separation that belongs in the residual, and leaving it there spares
 // every candidate that does not touch (most of them) a test.
-inline void end_history(ContactState& c) { c.shear = 0.0; }
+inline void end_history(ContactState& c) {
+  c.shear = 0.0;
+  c.fn = c.fs = 0.0;
+}
 
 // What a slot puts on its partner j: the normal and tangential force (drag included), and the contact
 // law's own normal force, which alone sets the rolling resistance.
@@ -144,33 +147,79 @@ struct SlotForce {
   double contact_fn = 0.0;
 };
 
-// The relative velocity of a slot's contact point along n and t: at the step (what the dashpots, the slip and
-// the drag take), and the one the last step moved it with (what advances the tangential spring and bounds the
-// drag). Under the lagged scheme the two are the same.
+// The relative velocity of a slot's contact point along n and t: the one the step starts from (half a step on at
+// the last step's accelerations under the semi-implicit scheme, what the drag across a film takes; the moved one
+// under the lagged scheme), and the one the last step moved it with (what advances the tangential spring and
+// bounds the drag).
 struct SlotVelocity {
   double vn = 0.0, vs = 0.0;
   double vn_moved = 0.0, vs_moved = 0.0;
 };
 
+// A contact out of touch since the last step, under the semi-implicit scheme: the impulse its end within the
+// step still owes (contact_end_force) when it pushed at the last step; its history ends.
+inline SlotForce ended_contact(const ContactLaw& law, ContactState& c, double overlap, double vn, double dt) {
+  SlotForce out;
+  if (c.fn > 0.0) out.fn = contact_end_force(c.fn, law.kn * overlap - c.eta_n * vn, dt);
+  end_history(c);
+  return out;
+}
+
 // One law for particle-particle and particle-wall slots (only the geometry differs): the spring, dashpot
 // and Coulomb law while touching, history ended otherwise, plus the water drag, which also acts across the
 // film. Adds what it dissipated to `d`.
-template <bool kPredicted, bool kWater>
-inline SlotForce slot_force(const ContactLaw& law, ContactState& c, double overlap, const SlotVelocity& v, double dt,
+// Under the semi-implicit scheme a touching contact takes its velocity at the step from its own spring-dashpot
+// (model/contact_law.h, semi_implicit_velocity) and keeps the law's forces for the next step.
+template <bool kSemiImplicit, bool kWater>
+inline SlotForce slot_force(const ContactLaw& law, ContactState& c, double overlap, SlotVelocity v, double dt,
                             InverseMass inv, Dissipation& d) {
   SlotForce out;
   if (overlap > 0.0) {
-    const ContactForce f = spring_dashpot_coulomb(law, c, overlap, v.vn, v.vs, v.vs_moved * dt, d);
+    ContactVelocity cv = ContactVelocity::lagged(v.vn, v.vs, dt);
+    cv.shear_step = v.vs_moved * dt;
+    [[maybe_unused]] double eta_n = 0.0, eta_s = 0.0;  // the contact's dashpots, under the semi-implicit scheme
+    if constexpr (kSemiImplicit) {
+      // A contact that began within the step (the overlap grew linearly from zero) has moved its tangential spring
+      // only for the part of the step since the touch, and its dashpots, which start at full strength when it
+      // touches, act over only that part of this kick's window [t - dt/2, t + dt/2] and the part of the last one's
+      // that it missed: (since + 1/2) of a step. Without both, the touch's phase within a step is a first-order
+      // error (for the dashpots, 2 zeta omega0 dt of the impulse).
+      const double before = overlap + v.vn_moved * dt;
+      double onset = 1.0;
+      if (before < 0.0) {
+        const double since = overlap / (overlap - before);
+        cv.shear_step *= since;
+        onset = since + 0.5;
+      }
+      const double h = 0.5 * dt;
+      eta_n = c.eta_n, eta_s = c.eta_s;
+      c.eta_n *= onset;  // for this step only (restored below): eta v over that share of the step
+      c.eta_s *= onset;
+      cv.vn = v.vn = semi_implicit_velocity(v.vn, c.fn, law.kn * overlap, c.eta_n, inv.n, h);
+      cv.vs = v.vs = semi_implicit_velocity(v.vs, c.fs, -law.ks * (c.shear + cv.shear_step), c.eta_s, inv.t, h);
+      cv.vn_clipped = cv.vn_clipped - h * inv.n * c.fn;  // half a step on without its own force
+    }
+    const double f_last = c.fn;
+    const ContactForce f = spring_dashpot_coulomb(law, c, overlap, cv, d);
     out.fn = out.contact_fn = f.fn;
     out.fs = f.fs;
+    if constexpr (kSemiImplicit) {
+      if (f.fn == 0.0 && f_last > 0.0) out.fn = contact_end_force(f_last, law.kn * overlap - c.eta_n * cv.vn, dt);
+      c.eta_n = eta_n;
+      c.eta_s = eta_s;
+    }
+    c.fn = f.fn;  // for the semi-implicit scheme's next step (its first step is a lagged one)
+    c.fs = f.fs;
+  } else if constexpr (kSemiImplicit) {
+    out = ended_contact(law, c, overlap, v.vn, dt);
   } else {
     end_history(c);
   }
   if constexpr (kWater) {
     double dn, ds;
-    if constexpr (kPredicted) {
-      dn = water_drag_predicted(c.drag, v.vn, v.vn_moved, inv.n, dt);
-      ds = water_drag_predicted(c.drag, v.vs, v.vs_moved, inv.t, dt);
+    if constexpr (kSemiImplicit) {
+      dn = water_drag_at_step(c.drag, v.vn, v.vn_moved, inv.n, dt);
+      ds = water_drag_at_step(c.drag, v.vs, v.vs_moved, inv.t, dt);
     } else {
       dn = water_drag_limited(c.drag, v.vn, inv.n, dt);
       ds = water_drag_limited(c.drag, v.vs, inv.t, dt);
@@ -259,7 +308,9 @@ void carry_across_joint(WallSlot* c, const WallSlot* end, const std::vector<Wall
     const bool passes = leaving ? n->seg == c_lost_to && n_owned && !(g.d2 >= far * far) && ri - std::sqrt(g.d2) > 0.0
                                 : !n_owned && lost_to(ns, px, py) == c->seg;
     if (passes) {
-      std::swap(c->contact.shear, n->contact.shear);
+      std::swap(c->contact.shear, n->contact.shear);  // the spring and the law's last forces: one contact
+      std::swap(c->contact.fn, n->contact.fn);
+      std::swap(c->contact.fs, n->contact.fs);
       return;
     }
   }
@@ -287,12 +338,14 @@ void with_flags(F&& f, bool flag, Flags... rest) {
 // does not use costs nothing; the run's combination is fixed, so it is chosen once here.
 void Simulation::choose_force_loops() {
   const bool water = terms_.water.has_value(), pairs = terms_.has_pairs();
-  with_flags([this]<bool kPredicted, bool kWater, bool kRolling, bool kPairs>() {
-    pair_loop_ = &Simulation::pair_forces<kPredicted, kWater, kRolling, kPairs>;
-  }, predicted(), water, terms_.particle_rolling, pairs);
-  with_flags([this]<bool kPredicted, bool kWater, bool kRecord, bool kRolling, bool kPairs>() {
-    wall_loop_ = &Simulation::wall_forces<kPredicted, kWater, kRecord, kRolling, kPairs>;
-  }, predicted(), water, any_record_, terms_.wall_rolling, pairs);
+  with_flags([this]<bool kSemiImplicit, bool kWater, bool kRolling, bool kPairs>() {
+    pair_loop_ = &Simulation::pair_forces<kSemiImplicit, kWater, kRolling, kPairs>;
+    start_pair_loop_ = &Simulation::pair_forces<false, kWater, kRolling, kPairs>;
+  }, semi_implicit(), water, terms_.particle_rolling, pairs);
+  with_flags([this]<bool kSemiImplicit, bool kWater, bool kRecord, bool kRolling, bool kPairs>() {
+    wall_loop_ = &Simulation::wall_forces<kSemiImplicit, kWater, kRecord, kRolling, kPairs>;
+    start_wall_loop_ = &Simulation::wall_forces<false, kWater, kRecord, kRolling, kPairs>;
+  }, semi_implicit(), water, any_record_, terms_.wall_rolling, pairs);
 }
 
 void Simulation::step() {
@@ -300,9 +353,15 @@ void Simulation::step() {
   std::fill(fx_.begin(), fx_.end(), 0.0);
   std::fill(fy_.begin(), fy_.end(), 0.0);
   std::fill(torque_.begin(), torque_.end(), 0.0);
-  (this->*pair_loop_)();
-  (this->*wall_loop_)();
-  if (predicted()) {
+  if (starting_ && semi_implicit()) {
+    (this->*start_pair_loop_)();
+    (this->*start_wall_loop_)();
+    starting_ = false;
+  } else {
+    (this->*pair_loop_)();
+    (this->*wall_loop_)();
+  }
+  if (semi_implicit()) {
     terms_.damping ? integrate<true, true>() : integrate<true, false>();
   } else {
     terms_.damping ? integrate<false, true>() : integrate<false, false>();
@@ -310,7 +369,7 @@ void Simulation::step() {
   ++steps_;
 }
 
-template <bool kPredicted, bool kWater, bool kRolling, bool kPairs>
+template <bool kSemiImplicit, bool kWater, bool kRolling, bool kPairs>
 void Simulation::pair_forces() {
   const double dt = terms_.dt;
   const double reach = reach_;
@@ -324,7 +383,7 @@ void Simulation::pair_forces() {
   const double* vx = state_.vx.data();
   const double* vy = state_.vy.data();
   const double* w = state_.omega.data();
-  [[maybe_unused]] const double* ux = step_vx_.data();  // at the step (kPredicted)
+  [[maybe_unused]] const double* ux = step_vx_.data();  // at the step (kSemiImplicit)
   [[maybe_unused]] const double* uy = step_vy_.data();
   [[maybe_unused]] const double* uw = step_omega_.data();
   const double* r = state_.radius.data();
@@ -340,7 +399,9 @@ void Simulation::pair_forces() {
     const double d2 = dx * dx + dy * dy;
     const double touch = r[i] + r[j];
     const double far = touch + reach;
-    if (d2 >= far * far) {
+    // Beyond reach: no force, but under the semi-implicit scheme the end's impulse of a contact that pushed.
+    const bool beyond = d2 >= far * far;
+    if (beyond && !(kSemiImplicit && c.contact.fn > 0.0)) {
       end_history(c.contact);
       continue;
     }
@@ -360,19 +421,20 @@ void Simulation::pair_forces() {
     SlotVelocity v;
     v.vn = v.vn_moved = rvx * nx + rvy * ny;
     v.vs = v.vs_moved = -rvx * ny + rvy * nx - w[i] * li - w[j] * lj;
-    if constexpr (kPredicted) {
+    if constexpr (kSemiImplicit) {
       const double svx = ux[j] - ux[i], svy = uy[j] - uy[i];
       v.vn = svx * nx + svy * ny;
       v.vs = -svx * ny + svy * nx - uw[i] * li - uw[j] * lj;
     }
     InverseMass inv;
-    if constexpr (kWater) {
+    if constexpr (kWater || kSemiImplicit) {
       inv.n = im[i] + im[j];
       inv.t = inv.n + li * li * ii[i] + lj * lj * ii[j];
     }
     const ContactLaw& law = kPairs ? laws[mat[i] * rows + mat[j]].law : class_law;
     if constexpr (kPairs) lost.half_ks = 0.5 * law.ks;
-    const SlotForce f = slot_force<kPredicted, kWater>(law, c.contact, overlap, v, dt, inv, lost);
+    const SlotForce f = beyond ? ended_contact(law, c.contact, overlap, v.vn, dt)
+                               : slot_force<kSemiImplicit, kWater>(law, c.contact, overlap, v, dt, inv, lost);
     // Force on j: fn n + fs t, t = (-ny, nx); on i the opposite. Both get torque -fs * lever.
     const double fxj = f.fn * nx - f.fs * ny, fyj = f.fn * ny + f.fs * nx;
     fx[j] += fxj;
@@ -396,7 +458,7 @@ void Simulation::clear_segment_loads() {
   std::fill(seg_moment_.begin(), seg_moment_.end(), 0.0);
 }
 
-template <bool kPredicted, bool kWater, bool kRecord, bool kRolling, bool kPairs>
+template <bool kSemiImplicit, bool kWater, bool kRecord, bool kRolling, bool kPairs>
 void Simulation::wall_forces() {
   const double dt = terms_.dt;
   const double reach = reach_;
@@ -426,6 +488,7 @@ void Simulation::wall_forces() {
       continue;
     }
     double d, nx, ny;
+    bool beyond = false;
     const double depth = depth_behind(s, px, py);  // > 0 only behind a solid-sided element's face
     if (depth > 0.0) [[unlikely]] {
       d = -depth;  // the overlap exceeds the radius, and n points into the solid: pushed back out
@@ -433,7 +496,8 @@ void Simulation::wall_forces() {
       ny = -s.open * s.ux;
     } else {
       const double far = ri + reach;
-      if (g.d2 >= far * far) {
+      beyond = g.d2 >= far * far;  // as for pairs
+      if (beyond && !(kSemiImplicit && c.contact.fn > 0.0)) {
         end_history(c.contact);
         continue;
       }
@@ -453,18 +517,19 @@ void Simulation::wall_forces() {
     SlotVelocity v;
     v.vn = v.vn_moved = -(state_.vx[i] * nx + state_.vy[i] * ny);
     v.vs = v.vs_moved = -(-state_.vx[i] * ny + state_.vy[i] * nx) - state_.omega[i] * li;
-    if constexpr (kPredicted) {
+    if constexpr (kSemiImplicit) {
       v.vn = -(step_vx_[i] * nx + step_vy_[i] * ny);
       v.vs = -(-step_vx_[i] * ny + step_vy_[i] * nx) - step_omega_[i] * li;
     }
     InverseMass inv;  // the wall is immobile
-    if constexpr (kWater) {
+    if constexpr (kWater || kSemiImplicit) {
       inv.n = state_.inv_mass[i];
       inv.t = inv.n + li * li * state_.inv_inertia[i];
     }
     const ContactLaw& law = kPairs ? laws[state_.material[i] * rows + s.material].law : class_law;
     if constexpr (kPairs) lost.half_ks = 0.5 * law.ks;
-    const SlotForce f = slot_force<kPredicted, kWater>(law, c.contact, overlap, v, dt, inv, lost);
+    const SlotForce f = beyond ? ended_contact(law, c.contact, overlap, v.vn, dt)
+                               : slot_force<kSemiImplicit, kWater>(law, c.contact, overlap, v, dt, inv, lost);
     const double fxw = f.fn * nx - f.fs * ny, fyw = f.fn * ny + f.fs * nx;  // force on the wall
     fx_[i] -= fxw;
     fy_[i] -= fyw;
@@ -487,8 +552,8 @@ void Simulation::wall_forces() {
 // v+ = (v- (1 - c) + dt a) / (1 + c), c = C dt / (2 m).
 // The ledger gets the damping's work with that same mid-step velocity, which is what the kinetic energy
 // sees (m (v+^2 - v-^2) / 2 = dt F . (v+ + v-) / 2 exactly); gravity's needs nothing here (gravity_work()).
-// Under the predicted scheme it also keeps the velocity at the next step, v+ + (v+ - v-) / 2.
-template <bool kPredicted, bool kDamping>
+// Under the semi-implicit scheme it also keeps the velocity half a step on, v+ + (v+ - v-) / 2.
+template <bool kSemiImplicit, bool kDamping>
 void Simulation::integrate() {
   const double dt = terms_.dt;
   const double gx = terms_.gravity.x, gy = terms_.gravity.y;
@@ -526,7 +591,7 @@ void Simulation::integrate() {
       vy[i] += dt * ay;
       w[i] += dt * alpha;
     }
-    if constexpr (kPredicted) {
+    if constexpr (kSemiImplicit) {
       step_vx_[i] = vx[i] + 0.5 * (vx[i] - vx0);
       step_vy_[i] = vy[i] + 0.5 * (vy[i] - vy0);
       step_omega_[i] = w[i] + 0.5 * (w[i] - w0);
@@ -590,7 +655,7 @@ std::int64_t Simulation::remove_outside(Vec2d lo, Vec2d hi) {
       add_to_book(ledger_.book_removed, state_, i);
       state_.alive[i] = 0;
       state_.vx[i] = state_.vy[i] = state_.omega[i] = 0.0;
-      if (predicted()) step_vx_[i] = step_vy_[i] = step_omega_[i] = 0.0;
+      if (semi_implicit()) step_vx_[i] = step_vy_[i] = step_omega_[i] = 0.0;
       detector_.remove_particle(static_cast<std::int32_t>(i));
       ++count;
     }
@@ -674,25 +739,36 @@ EnergyLedger Simulation::ledger() const {
   return l;
 }
 
+namespace {
+// What a contact carries from step to step that a checkpoint must keep: its spring, and the law's last forces.
+bool has_history(const ContactState& c) { return c.shear != 0.0 || c.fn != 0.0 || c.fs != 0.0; }
+template <class History>
+void restore_contact(ContactState& c, const History& h) {
+  c.shear = h.shear;
+  c.fn = h.fn;
+  c.fs = h.fs;
+}
+}  // namespace
+
 void Simulation::restore_history(const std::vector<PairHistory>& pairs, const std::vector<WallHistory>& walls) {
   auto& slots = detector_.pairs();
   for (const PairHistory& h : pairs) {
     PairSlot key;
     key.i = h.i, key.j = h.j;
     auto it = std::lower_bound(slots.begin(), slots.end(), key, pair_less);
-    if (it != slots.end() && it->i == h.i && it->j == h.j) it->contact.shear = h.shear;
+    if (it != slots.end() && it->i == h.i && it->j == h.j) restore_contact(it->contact, h);
   }
   auto& wslots = detector_.wall_pairs();
   for (const WallHistory& h : walls) {
     WallSlot key;
     key.i = h.i, key.seg = h.seg;
     auto it = std::lower_bound(wslots.begin(), wslots.end(), key, wall_less);
-    if (it != wslots.end() && it->i == h.i && it->seg == h.seg) it->contact.shear = h.shear;
+    if (it != wslots.end() && it->i == h.i && it->seg == h.seg) restore_contact(it->contact, h);
   }
 }
 
 void Simulation::restore_step_velocity(std::vector<double> vx, std::vector<double> vy, std::vector<double> omega) {
-  if (!predicted() || vx.empty()) return;
+  if (!semi_implicit() || vx.empty()) return;
   if (vx.size() != state_.size() || vy.size() != state_.size() || omega.size() != state_.size()) {
     throw std::invalid_argument("Simulation: " + std::to_string(vx.size()) + " velocities at the step for " +
                                 std::to_string(state_.size()) + " particles");
@@ -700,12 +776,13 @@ void Simulation::restore_step_velocity(std::vector<double> vx, std::vector<doubl
   step_vx_ = std::move(vx);
   step_vy_ = std::move(vy);
   step_omega_ = std::move(omega);
+  starting_ = false;
 }
 
 std::vector<PairHistory> Simulation::pair_history() const {
   std::vector<PairHistory> out;
   for (const PairSlot& c : detector_.pairs()) {
-    if (c.contact.shear != 0.0) out.push_back({c.i, c.j, c.contact.shear});
+    if (has_history(c.contact)) out.push_back({c.i, c.j, c.contact.shear, c.contact.fn, c.contact.fs});
   }
   return out;
 }
@@ -713,7 +790,7 @@ std::vector<PairHistory> Simulation::pair_history() const {
 std::vector<WallHistory> Simulation::wall_history() const {
   std::vector<WallHistory> out;
   for (const WallSlot& c : detector_.wall_pairs()) {
-    if (c.contact.shear != 0.0) out.push_back({c.i, c.seg, c.contact.shear});
+    if (has_history(c.contact)) out.push_back({c.i, c.seg, c.contact.shear, c.contact.fn, c.contact.fs});
   }
   return out;
 }

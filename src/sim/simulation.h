@@ -1,23 +1,19 @@
 // One running simulation: the double-precision state, the contact candidates from the Box2D seam, the
 // model terms, and the leapfrog step. Observers read it between steps; nothing here writes files.
 //
-// The velocity at the step. The leapfrog (Cundall's central differences) holds the positions at the step time
-// t and the velocities half a step earlier, v(t - dt/2), the ones the disks moved with. The spring forces need
-// the positions only, and are second order; every term that depends on the velocity (the normal and tangential
-// dashpots, the Coulomb slip's trial force, the water drag) needs v(t), and taking v(t - dt/2) for it, as the
-// paper's code and LAMMPS's granular styles do, makes what they shape first order: the restitution, the
-// contact's duration, the drag's decay (docs/verification.md). The predicted scheme (the default) takes
-//   v(t) = v(t - dt/2) + (v(t - dt/2) - v(t - 3dt/2)) / 2,
-// the velocity half a step on at the rate of the last step's change, which is second order and costs one
-// velocity per disk kept from step to step (step_velocity_, in checkpoints) and one extra read of it per touching
-// contact. Chosen over an implicit update of the spring-dashpot within the step, which couples every contact of
-// a disk (a solve per cluster), and over a predictor-corrector (two force passes per step). It is explicit in
-// the damping, so it is less stable with heavy dashpots: its critical step is the lagged one's with twice the
-// damping ratio (sim/model_terms.cpp, damped_stability_factor), 0.62 of it at the paper's wall law. What stays at
-// v(t - dt/2), because it is the displacement the positions made: the tangential spring's increment, the
-// crossing checks, the rolling resistance's stop within the step, and the bound of the drag (it may stop, never
-// reverse, the velocity the step changes). Global damping is taken at mid-step, (v(t - dt/2) + v(t + dt/2)) / 2,
-// under both schemes: second order and unconditionally stable already.
+// The velocity at the step (docs/model.md, "The velocity at the step", has the why and the measurements). The
+// leapfrog holds the positions at the step time t and the velocities half a step earlier, v(t - dt/2). The spring
+// forces need the positions only; every velocity-dependent term (the dashpots, the Coulomb slip's trial force, the
+// water drag) needs v(t). The lagged scheme takes v(t - dt/2) for it, as the paper's code and LAMMPS's granular
+// styles do: what those terms shape converges at first order. The semi-implicit scheme (the default) gives each
+// touching contact the mean of its relative velocity before and after the step as its own spring-dashpot makes it,
+// the other forces on its two disks held at the last step's (model/contact_law.h, semi_implicit_velocity). It
+// keeps, per disk, the velocity half a step on at the last step's accelerations (step_vx_), and per contact the
+// law's forces of the last step (ContactState::fn, fs); both go into checkpoints. What stays at v(t - dt/2),
+// because it is the displacement the positions made: the tangential spring's increment (cut to the part of the
+// step since the touch for a contact that began within it), the crossing checks, the rolling resistance's stop
+// within the step, and the drag's bound (it may stop, never reverse, what the step changes). Global damping is
+// taken at mid-step under both schemes: second order and unconditionally stable already.
 #pragma once
 
 #include <cstdint>
@@ -75,17 +71,18 @@ class Simulation {
 
   // Restores contact histories (after a checkpoint or a start from another scene).
   void restore_history(const std::vector<PairHistory>& pairs, const std::vector<WallHistory>& walls);
-  // Restores the velocities at the next step (a checkpoint's; absent, the scheme starts from the state's
-  // velocities, which costs one lagged step). Ignored under the lagged scheme, and when the lengths do not
-  // match the particles (std::invalid_argument).
+  // Restores the velocities half a step on (a checkpoint's; absent, the scheme starts from the state's
+  // velocities, which costs one lagged step). Ignored under the lagged scheme; std::invalid_argument when the
+  // lengths do not match the particles.
   void restore_step_velocity(std::vector<double> vx, std::vector<double> vy, std::vector<double> omega);
 
-  // The velocities the next step's velocity-dependent terms take: the predicted ones, or under the lagged
-  // scheme the state's own v(t - dt/2).
-  const std::vector<double>& step_vx() const { return predicted() ? step_vx_ : state_.vx; }
-  const std::vector<double>& step_vy() const { return predicted() ? step_vy_ : state_.vy; }
-  const std::vector<double>& step_omega() const { return predicted() ? step_omega_ : state_.omega; }
-  bool predicted() const { return terms_.scheme == VelocityScheme::predicted; }
+  // The disks' velocities half a step on at the last step's accelerations, v(t - dt/2) + (v(t - dt/2) -
+  // v(t - 3dt/2))/2, which the semi-implicit scheme starts from; under the lagged scheme the state's own
+  // v(t - dt/2).
+  const std::vector<double>& step_vx() const { return semi_implicit() ? step_vx_ : state_.vx; }
+  const std::vector<double>& step_vy() const { return semi_implicit() ? step_vy_ : state_.vy; }
+  const std::vector<double>& step_omega() const { return semi_implicit() ? step_omega_ : state_.omega; }
+  bool semi_implicit() const { return terms_.scheme == VelocityScheme::semi_implicit; }
   std::vector<PairHistory> pair_history() const;
   std::vector<WallHistory> wall_history() const;
 
@@ -130,12 +127,12 @@ class Simulation {
  private:
   using ForceLoop = void (Simulation::*)();
   void choose_force_loops();
-  template <bool kPredicted, bool kWater, bool kRolling, bool kPairs>
+  template <bool kSemiImplicit, bool kWater, bool kRolling, bool kPairs>
   void pair_forces();
-  template <bool kPredicted, bool kWater, bool kRecord, bool kRolling, bool kPairs>
+  template <bool kSemiImplicit, bool kWater, bool kRecord, bool kRolling, bool kPairs>
   void wall_forces();
   void clear_segment_loads();  // the recording walls' forces and moments, before a step books them
-  template <bool kPredicted, bool kDamping>
+  template <bool kSemiImplicit, bool kDamping>
   void integrate();
   template <bool kPairs>
   void init_pair(PairSlot& p) const;
@@ -154,6 +151,11 @@ class Simulation {
   std::vector<WallSegment> segments_;
   bool any_record_ = false;  // some segment records forces
   ForceLoop pair_loop_ = nullptr, wall_loop_ = nullptr;  // the instantiations of the run's terms
+  // The semi-implicit scheme's first step, with no step before it to predict from (neither velocities half a step
+  // on nor the contacts' last forces), takes the lagged scheme's velocities and records the forces; so does a
+  // state handed over without them. restore_step_velocity ends it.
+  ForceLoop start_pair_loop_ = nullptr, start_wall_loop_ = nullptr;
+  bool starting_ = true;
   ParticleState state_;
   ContactDetector detector_;
   double time_origin_;
@@ -165,7 +167,7 @@ class Simulation {
   EnergyLedger ledger_;
   double drag_power_ = 0.0;  // W/m, the drag's power in the force loop under way
   std::vector<double> fx_, fy_, torque_;
-  std::vector<double> step_vx_, step_vy_, step_omega_;  // the predicted velocities at the next step (else empty)
+  std::vector<double> step_vx_, step_vy_, step_omega_;  // the velocities half a step on (semi-implicit; else empty)
   std::vector<double> seg_fx_, seg_fy_, seg_moment_;
   std::vector<double> seg_base_x_, seg_base_y_;  // base point of each segment's wall
 };

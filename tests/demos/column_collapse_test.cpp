@@ -68,12 +68,14 @@ TEST(DemoColumnCollapse, RunoutGrowsLinearlyThenAsAPowerNearTwoThirds) {
   // Small a: lambda inside the published envelope 1.2 (quasi-2D experiments) .. 2.5 (2D disks).
   EXPECT_GE(lambda_small, 1.2);
   EXPECT_LE(lambda_small, 2.5);
-  // Large a: the published exponents are 2/3 .. 0.7. Fitted over a = 2, 4, 8 this demo gives about 0.85, a stated
-  // departure (docs/demos/column_collapse.md): a = 2 is still near the linear regime (Staron & Hinch's crossover
-  // is at a of about 3), which steepens a three-point fit; 4 -> 8 alone gives about 0.69. The bound is the
-  // departure measured, not the published range: it catches a change, not agreement.
+  // Large a: the published exponents are 2/3 .. 0.7. Fitted over a = 2, 4, 8 this demo gives 0.96, 0.91 and 0.85
+  // for the fill seeds 1, 2, 3 under the semi-implicit scheme (0.83 for seed 1 under 0.5's lagged one, whose
+  // dashpot lag over-damped every contact by about 6 % at this step), a stated departure
+  // (docs/demos/column_collapse.md): a = 2 is still near the linear regime (Staron & Hinch's crossover is at a of
+  // about 3), which steepens a three-point fit. The bound is the departure measured, not the published range: it
+  // catches a change (a runout growing linearly or faster, or collapsing to the small-a law), not agreement.
   EXPECT_GE(exponent, 0.6);
-  EXPECT_LE(exponent, 0.9);
+  EXPECT_LT(exponent, 1.0);
   // The large-a prefactor, with the exponent it was fitted with, inside a loose 1.5 .. 3.25.
   EXPECT_GE(lambda_large, 1.5);
   EXPECT_LE(lambda_large, 3.25);

@@ -60,6 +60,7 @@ TEST(HardStaticPile, AThousandDisksHeldForAHundredThousandStepsDoNotCreep) {
   const Scene hold_scene = load_scene_text(pile_scene(false), "static_pile.json");
   auto sim = debrisbox::make_simulation(hold_scene, settling->state(), settling->time(), settling->steps());
   sim->restore_history(settling->pair_history(), settling->wall_history());
+  sim->restore_step_velocity(settling->step_vx(), settling->step_vy(), settling->step_omega());
   const ParticleState start = sim->state();
   const ParticleState& s = sim->state();
   hard::Looks looks(*sim, hold_scene, hard::wide_domain(), 1.0);

@@ -33,7 +33,7 @@ constexpr double kDensity = 2500.0;
 
 // The box: 40 log-normal disks (r in [0.15, 0.3] m) generated loose above a floor between two side walls, Table 1's
 // contacts (particle-particle dashpots 2e3 / 1e3 N s/m, particle-wall restitution 0.05), no global damping.
-std::string box_scene(const std::string& dt, bool allow_unstable = false) {
+std::string box_scene(const std::string& dt, bool allow_unstable = false, const std::string& scheme = "semi_implicit") {
   return R"({"name": "limit_box",
     "particles": {"generator": {"region": {"min": [0.35, 0.35], "max": [3.65, 4.0]}, "count": 40,
                                 "median_radius": 0.2, "sigma": 0.25, "min_radius": 0.15, "max_radius": 0.3,
@@ -41,6 +41,7 @@ std::string box_scene(const std::string& dt, bool allow_unstable = false) {
     "geometry": {"walls": [{"name": "box", "points": [[0, 6], [0, 0], [4, 0], [4, 6]], "element_length": 0.5}]},
     "contact": {"particle_particle": {"kn": 9e6, "ks": 3e6, "mu": 0.1, "eta_n": 2e3, "eta_s": 1e3},
                 "particle_wall": {"kn": 9e6, "ks": 3e6, "mu": 0.1, "restitution": 0.05}},
+    "integration": {"scheme": ")" + scheme + R"("},
     "time": {"dt": )" + dt + R"(, "end": 10, "output_interval": 0.05)" +
          (allow_unstable ? R"(, "allow_unstable_dt": true)" : "") + R"(}})";
 }
@@ -103,14 +104,14 @@ struct Settling {
   double final_kinetic = 0.0;
 };
 
-Settling settle(double dt_over_critical, std::int64_t steps) {
+Settling settle(double dt_over_critical, std::int64_t steps, const std::string& scheme) {
   const Scene probe = load_scene_text(box_scene("1e-4"), "limit_box.json");
   const StepLimit l = limit_of(probe);
   // 0.2 exactly as the program's number (0.2 * critical may differ from allowed() in the last bit).
   const double dt = dt_over_critical == 0.2 ? l.allowed() : dt_over_critical * l.critical;
   // allow_unstable_dt only matters to the program's refusal (src/app), which the library does not apply; it is set
   // beyond the limit so that the scene text is one the program would run.
-  const Scene scene = load_scene_text(box_scene(exact(dt), dt > l.allowed()), "limit_box.json");
+  const Scene scene = load_scene_text(box_scene(exact(dt), dt > l.allowed(), scheme), "limit_box.json");
   auto sim = debrisbox::make_simulation(scene, initial_state(scene));
   hard::Looks looks(*sim, scene, hard::wide_domain(), l.critical);
   Settling out;
@@ -132,8 +133,12 @@ Settling settle(double dt_over_critical, std::int64_t steps) {
   return out;
 }
 
-TEST(HardStepLimit, ABoxRunAtExactlyTheLimitSettlesWithoutGainingEnergy) {
-  const Settling s = settle(0.2, 5000);  // 4.6 s
+// Both schemes take the same limit (src/sim/model_terms.cpp says why): both are run at it and beyond it.
+class HardStepLimitScheme : public ::testing::TestWithParam<const char*> {};
+INSTANTIATE_TEST_SUITE_P(Schemes, HardStepLimitScheme, ::testing::Values("semi_implicit", "lagged"));
+
+TEST_P(HardStepLimitScheme, ABoxRunAtExactlyTheLimitSettlesWithoutGainingEnergy) {
+  const Settling s = settle(0.2, 5000, GetParam());  // 4.6 s
   EXPECT_FALSE(s.trip) << s.trip->message;
   EXPECT_EQ(s.steps, 5000);
   // The measured energy pairs x(t) with the half-step velocity v(t - dt/2): for a contact of frequency omega it
@@ -150,11 +155,11 @@ TEST(HardStepLimit, ABoxRunAtExactlyTheLimitSettlesWithoutGainingEnergy) {
   EXPECT_LT(s.final_kinetic, 1e-6 * s.released);
 }
 
-TEST(HardStepLimit, BeyondTheEnginesLimitTheBoxBlowsUpAndIsStopped) {
+TEST_P(HardStepLimitScheme, BeyondTheEnginesLimitTheBoxBlowsUpAndIsStopped) {
   // 1.5 dt_c = 7.5 x the refusal limit: the damped central-difference scheme amplifies the lightest disk's wall
   // contact every step (the box still settled at 0.7 dt_c and went unstable from about 1.2 dt_c). The watchdog
   // stops it at its first look after the start.
-  const Settling s = settle(1.5, 5000);
+  const Settling s = settle(1.5, 5000, GetParam());
   ASSERT_TRUE(s.trip) << "the blow-up ran to the end: rise " << s.worst_rise << " J/m";
   EXPECT_LE(s.steps, 100);
   EXPECT_GT(s.worst_rise, 0.2 * s.peak_kinetic) << "the bound of the stable run would have seen it";

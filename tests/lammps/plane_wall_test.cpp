@@ -18,7 +18,7 @@ constexpr const char* kDrop = R"({"name": "drop", "gravity": [0, -9.81], "materi
   "geometry": {"walls": [{"name": "floor", "points": [[-5, -1], [5, -1]], "solid_side": "right"}]},
   "contact": {"particle_particle": {"kn": 1e6, "ks": 5e5, "mu": 0.5, "eta_n": 100, "eta_s": 50},
               "particle_wall": {"kn": 1e6, "ks": 5e5, "mu": 0.3, "restitution": 0.5}},
-  "time": {"dt": 2e-5, "end": 0.6, "output_interval": 0.01}, "domain": {"min": [-5, -5], "max": [5, 5]}})";
+  "integration": {"scheme": "lagged"}, "time": {"dt": 2e-5, "end": 0.6, "output_interval": 0.01}, "domain": {"min": [-5, -5], "max": [5, 5]}})";
 
 TEST(LammpsPlaneWall, ExactPlaneNormalReboundAgrees) {
   ScratchDir dir("plane");

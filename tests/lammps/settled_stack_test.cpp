@@ -21,7 +21,7 @@ constexpr const char* kStack = R"({"name": "stack", "gravity": [0, -9.81], "mate
     {"position": [2.45, 0], "radius": 0.5, "fixed": true}, {"position": [3.55, 0], "radius": 0.5, "fixed": true},
     {"position": [3.0, 0.8471], "radius": 0.5}]},
   "contact": {"particle_particle": {"kn": 1e6, "ks": 5e5, "mu": 0.5, "eta_n": 4e4, "eta_s": 2e4}},
-  "time": {"dt": 1e-4, "end": 8.0, "output_interval": 0.1}, "domain": {"min": [-5, -5], "max": [8, 8]}})";
+  "integration": {"scheme": "lagged"}, "time": {"dt": 1e-4, "end": 8.0, "output_interval": 0.1}, "domain": {"min": [-5, -5], "max": [8, 8]}})";
 
 TEST(LammpsSettledStack, PositionsAgreeAndOverlapsAreStatic) {
   ScratchDir dir("stack");

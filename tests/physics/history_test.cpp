@@ -59,6 +59,7 @@ std::unique_ptr<Simulation> resume(const Checkpoint& c) {
   const Scene scene = load_scene_text(wedge_json(), "test.json");
   auto sim = make_simulation(scene, checkpoint_state(c, scene.density), c.time_origin, c.steps);
   sim->restore_history(c.pairs, c.walls);
+  sim->restore_step_velocity(c.vx_step, c.vy_step, c.omega_step);
   return sim;
 }
 
@@ -163,6 +164,7 @@ TEST(History, ARestartBeforeTheJointMakesTheSameHandover) {
   const Scene scene = load_scene_text(wedge_json(w), "test.json");
   auto restarted = make_simulation(scene, one_go->state(), one_go->time_origin(), one_go->steps());
   restarted->restore_history(one_go->pair_history(), one_go->wall_history());
+  restarted->restore_step_velocity(one_go->step_vx(), one_go->step_vy(), one_go->step_omega());
   one_go = run_to(std::move(one_go), 2.0);
   restarted = run_to(std::move(restarted), 2.0);
 

@@ -106,7 +106,7 @@ void expect_frontier_csv(const fs::path& dir) {
   }
   std::vector<std::string> variants;
   for (const auto& r : t.rows) variants.push_back(r[t.column("variant")]);
-  EXPECT_EQ(variants, (std::vector<std::string>{"reference", "dt_x0.5", "dt_x2", "kn_x0.3", "perturbation_median"}));
+  EXPECT_EQ(variants, (std::vector<std::string>{"reference", "dt_x0.5", "dt_x2", "kn_x0.3", "lagged", "perturbation_median"}));
   const auto& ref = t.rows.at(0);
   EXPECT_EQ(ref[t.column("largest_error_seed")], "0");
   EXPECT_EQ(ref[t.column("largest_error_perturbation")], "0");

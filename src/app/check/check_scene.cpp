@@ -170,9 +170,10 @@ void print_outputs(const Scene& s) {
 
 // The step against its limit, and what the run will cost.
 void print_time_and_cost(const Scene& s, const StepLimit& lim, std::size_t particles) {
-  std::printf("time step: dt %.4g s, critical %.4g s (2 sqrt(m_min/K_max), m_min %.4g kg, K_max %.4g N/m, damping ratio "
-              "%.3g), ratio %.4f, allowed up to %.2f x critical\n",
-              s.time.dt, lim.critical, lim.m_min, lim.k_max, lim.zeta_max, s.time.dt / lim.critical, lim.safe_fraction);
+  std::printf("time step: dt %.4g s, critical %.4g s (2 sqrt(m_min/K_max) (sqrt(1 + z^2) - z), m_min %.4g kg, K_max "
+              "%.4g N/m, damping ratio z %.3g), ratio %.4f, allowed up to %.2f x critical; velocity at the step: %s\n",
+              s.time.dt, lim.critical, lim.m_min, lim.k_max, lim.zeta_max, s.time.dt / lim.critical, lim.safe_fraction,
+              scheme_name(s.integration.scheme).c_str());
   const double t0 = s.start ? (s.start->clock ? *s.start->clock : s.start->at) : 0.0;
   const double steps = std::round((s.time.end - t0) / s.time.dt);
   const double cost = steps * static_cast<double>(particles);
@@ -183,17 +184,21 @@ void print_time_and_cost(const Scene& s, const StepLimit& lim, std::size_t parti
 }
 
 // What the analytic cases of `debrisbox verify` (src/app/verify/analytic/analytic_cases.h) give at the scene's own
-// Δt/Δt_c: the error each dissipative quantity carries against its closed form (the cases use the paper's
-// springs; a scene's restitution between theirs errs between theirs). Milliseconds to a second: they run here.
-void print_expected_error(double ratio) {
+// Δt/Δt_c and scheme: the error each dissipative quantity
+// carries against its closed form (the cases use the paper's springs; a scene's restitution between theirs errs
+// between theirs). Milliseconds to a second: they run here.
+void print_expected_error(const Scene& s, const StepLimit& lim) {
+  const double ratio = s.time.dt / lim.critical;
   std::vector<AnalyticResult> results;
   try {
-    results = run_analytic_at(ratio);
+    results = run_analytic_at(ratio, s.integration.scheme);
   } catch (const std::invalid_argument&) {
     std::printf("analytic error at dt/dt_c = %.4g: beyond the analytic cases (0 < dt/dt_c <= 1)\n", ratio);
     return;
   }
-  std::printf("analytic error expected at dt/dt_c = %.4g (debrisbox verify's cases against their closed forms):\n", ratio);
+  std::printf("analytic error expected at dt/dt_c = %.4g under the %s scheme (debrisbox verify's cases against their "
+              "closed forms):\n",
+              ratio, scheme_name(s.integration.scheme).c_str());
   double exact = 0.0;
   for (const AnalyticResult& a : results) {
     if (a.expected_order == 0) {
@@ -202,7 +207,7 @@ void print_expected_error(double ratio) {
     }
     std::printf("  %-48s %.2g\n", a.quantity.c_str(), a.error);
   }
-  std::printf("  rolling, sliding, slide-to-roll, stacks (constant forces: exact at any dt) %.1g\n", exact);
+  std::printf("  the constant-force phases (rolling, sliding, stacks: exact at any dt) %.1g\n", exact);
 }
 
 // ---- hazards a user can see before running: figures, then warnings ----
@@ -428,7 +433,7 @@ int check_command(const std::string& scene_file, const std::vector<Override>& ov
   print_terms(s);
   print_time_and_cost(s, plan.limits.back(), p.size());
   print_outputs(s);
-  print_expected_error(s.time.dt / plan.limits.back().critical);
+  print_expected_error(s, plan.limits.back());
   const PlausibleSpeed v = plausible_speed(s, p, scene_domain(s, p));
   print_speeds(s, v, r.r_lo);
   const std::optional<ListOverlaps> overlaps = initial_overlaps(plan);

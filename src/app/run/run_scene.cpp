@@ -64,7 +64,7 @@ struct StartState {
   std::int64_t removed = 0;
   std::vector<PairHistory> pairs;
   std::vector<WallHistory> walls;
-  // The velocities at the next step (the predicted scheme's; empty: the first step takes the state's).
+  // The velocities half a step on (the semi-implicit scheme's; empty: the first step takes the state's).
   struct {
     std::vector<double> vx, vy, omega;
   } step_velocity;

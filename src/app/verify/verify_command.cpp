@@ -129,11 +129,15 @@ std::vector<std::string> verify_scene_files(bool quick) {
   return files;
 }
 
-// The analytic part: every case at every ratio of kVerifyRatios (under a second, so --quick runs it whole),
+// The analytic part: every case at every ratio of kVerifyRatios under both schemes (about a second, so --quick
+// runs it whole),
 // analytic.csv, analytic_order.csv and plots/analytic_error.png into `dir`, and the tables on stdout. Its
 // tolerances are asserted by `ctest -L verify` (tests/verify/analytic_test.cpp); here it reports.
 int run_analytic_part(const VerifyOptions& options, const fs::path& dir) {
-  const std::vector<AnalyticResult> results = run_analytic_suite({std::begin(kVerifyRatios), std::end(kVerifyRatios)});
+  const std::vector<double> ratios(std::begin(kVerifyRatios), std::end(kVerifyRatios));
+  std::vector<AnalyticResult> results = run_analytic_suite(ratios, VelocityScheme::semi_implicit);
+  const std::vector<AnalyticResult> lagged = run_analytic_suite(ratios, VelocityScheme::lagged);
+  results.insert(results.end(), lagged.begin(), lagged.end());
   write_analytic_report(dir, results, std::cerr);
   if (!options.quiet) {
     std::printf("analytic part: error against the closed form at dt/dt_c = 0.01 .. 0.2 -> %s\n%s\n%s\n",

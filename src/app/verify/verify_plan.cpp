@@ -47,6 +47,21 @@ VariantSpec kn_variant(const Scene& s, double factor) {
   return v;
 }
 
+// The scene under the other velocity scheme at Δt x factor: "lagged", "lagged_dt_x0.5" (or "semi_implicit...").
+VariantSpec scheme_variant(const Scene& s, double factor) {
+  const VelocityScheme other =
+      s.integration.scheme == VelocityScheme::lagged ? VelocityScheme::semi_implicit : VelocityScheme::lagged;
+  const std::string name = other == VelocityScheme::lagged ? "lagged" : "semi_implicit";
+  VariantSpec v;
+  v.name = factor == 1.0 ? name : factor_name((name + "_dt").c_str(), factor);
+  v.dt_factor = factor;
+  v.dt = s.time.dt * factor;
+  v.other_scheme = true;
+  v.sets = {"/integration/scheme=\"" + name + "\""};
+  if (factor != 1.0) v.sets.push_back("/time/dt=" + exact_number(v.dt));
+  return v;
+}
+
 }  // namespace
 
 std::string exact_number(double v) {
@@ -112,6 +127,11 @@ std::vector<VariantSpec> study_variants(const Scene& scene, double allowed_dt, b
     for (const double f : kQuickKnFactors) out.push_back(kn_variant(scene, f));
   } else {
     for (const double f : kFullKnFactors) out.push_back(kn_variant(scene, f));
+  }
+  out.push_back(scheme_variant(scene, 1.0));
+  if (!quick) {
+    out.push_back(scheme_variant(scene, 0.5));
+    if (scene.time.dt * 2.0 <= allowed_dt) out.push_back(scheme_variant(scene, 2.0));
   }
   return out;
 }

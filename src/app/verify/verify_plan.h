@@ -6,7 +6,11 @@
 //   - Kn x 0.3 and x 0.1 (quick: x 0.3): kn and ks of both interaction classes times the factor, dashpots given
 //     as coefficients (eta_n, eta_s) times its square root, which keeps each contact's damping ratio (a
 //     restitution keeps it by itself), and Δt divided by its square root: the critical step grows as
-//     1 / sqrt(Kn), the usual DEM trade of stiffness for speed.
+//     1 / sqrt(Kn), the usual DEM trade of stiffness for speed;
+//   - the other velocity scheme (scene/scene.h, VelocityScheme; "lagged" for a scene under the default
+//     semi-implicit one) at Δt x 1, and at x 0.5 and x 2 where allowed (quick: x 1 only): how far the scheme moves
+//     the headline numbers, in seed spreads, and the energy residual's order under it. These inform; the advice
+//     (the largest Δt, the softest Kn within the criterion) is the scene's own scheme's.
 // Every variant changes the scene asked for only: its prerequisites (the compaction, the debris flow to 6.5 s)
 // are the reference's, shared through the cache, so each variant starts from the reference's own state.
 #pragma once
@@ -24,13 +28,14 @@ struct VariantSpec {
   double kn_factor = 1.0;         // Kn / the reference's
   double dt = 0.0;                // s
   std::vector<std::string> sets;  // the --set values of the scene asked for ("/time/dt=...", contact blocks)
+  bool other_scheme = false;      // run under the velocity scheme the scene does not use
 };
 
 struct SceneStudyPlan {
   std::string file, name;
   double dt = 0.0;          // s, the reference's
   double allowed_dt = 0.0;  // s, the largest the scene allows (0.2 of its critical step)
-  std::vector<VariantSpec> variants;  // the Δt ones (factor order), then the Kn ones (stiffest first)
+  std::vector<VariantSpec> variants;  // the Δt ones (factor order), the Kn ones (stiffest first), the other scheme's
 };
 
 // The Δt factors to try besides 1 for a scene whose largest allowed factor is `cap` (allowed / dt): 0.5, then

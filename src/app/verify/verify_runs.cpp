@@ -122,14 +122,16 @@ SceneRuns run_scene_study(const SceneStudyPlan& plan, const StudySettings& st) {
   const std::string nudges = "/particles/perturbation=" + perturbation_values(st.displacement, st.perturbations);
   runs.perturbations = group(Group{"perturbations", {nudges}, 1}, n(st.perturbations));
   std::vector<std::string> dts;
+  // The Δt variants as one sweep; a Kn variant, or one under the other velocity scheme, as its own.
+  const auto in_dt_sweep = [](const VariantSpec& v) { return v.kn_factor == 1.0 && !v.other_scheme; };
   for (const VariantSpec& v : plan.variants) {
-    if (v.kn_factor == 1.0) dts.push_back(exact_number(v.dt));
+    if (in_dt_sweep(v)) dts.push_back(exact_number(v.dt));
   }
   std::vector<RunRecord> dt_runs;
   if (!dts.empty()) dt_runs = group(Group{"dt", {"/time/dt=" + joined_values(dts)}, 1}, dts.size());
   std::size_t next_dt = 0;
   for (const VariantSpec& v : plan.variants) {
-    if (v.kn_factor == 1.0) runs.variants.push_back(dt_runs[next_dt++]);
+    if (in_dt_sweep(v)) runs.variants.push_back(dt_runs[next_dt++]);
     else runs.variants.push_back(group(Group{v.name, v.sets, 1}, 1).front());
   }
   return runs;

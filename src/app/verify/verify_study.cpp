@@ -161,6 +161,7 @@ SceneAdvice advise(const std::vector<VariantVerdict>& verdicts, double reference
   a.dt = a.kn_dt = reference_dt;
   std::vector<const VariantVerdict*> dts, kns;
   for (const VariantVerdict& v : verdicts) {
+    if (v.other_scheme) continue;
     if (v.kn_factor == 1.0 && v.dt_factor > 1.0) dts.push_back(&v);
     if (v.kn_factor < 1.0) kns.push_back(&v);
   }
@@ -212,6 +213,7 @@ SceneStudy study_scene(const SceneStudyPlan& plan, const SceneRuns& runs) {
     v.dt = plan.variants[k].dt;
     v.dt_factor = plan.variants[k].dt_factor;
     v.kn_factor = plan.variants[k].kn_factor;
+    v.other_scheme = plan.variants[k].other_scheme;
     v.speedup = s.reference_cpu_s / v.cpu_s;
     s.verdicts.push_back(v);
   }

@@ -34,6 +34,7 @@ struct QuantityStats {
 struct VariantVerdict {
   std::string name;
   double dt = 0.0, dt_factor = 1.0, kn_factor = 1.0;
+  bool other_scheme = false;  // a variant under the velocity scheme the scene does not use: not in the advice
   std::optional<int> status;
   std::string message;
   double cpu_s = std::numeric_limits<double>::quiet_NaN();

@@ -41,12 +41,16 @@ std::string encode_checkpoint(const Checkpoint& c) {
     w.i32(p.i);
     w.i32(p.j);
     w.f64(p.shear);
+    w.f64(p.fn);
+    w.f64(p.fs);
   }
   w.u64(c.walls.size());
   for (const WallHistory& h : c.walls) {
     w.i32(h.i);
     w.i32(h.seg);
     w.f64(h.shear);
+    w.f64(h.fn);
+    w.f64(h.fs);
   }
   w.u64(c.observers.size());
   for (const ObserverState& o : c.observers) {
@@ -99,19 +103,23 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& source
     if (k > r.remaining() / record_bytes) throw std::runtime_error(source + ": truncated or corrupt contact list");
     return static_cast<std::size_t>(k);
   };
-  c.pairs.resize(count(16));
+  c.pairs.resize(count(32));
   for (PairHistory& p : c.pairs) {
     p.i = r.i32();
     p.j = r.i32();
     p.shear = r.f64();
+    p.fn = r.f64();
+    p.fs = r.f64();
     check_id(p.i, n);
     check_id(p.j, n);
   }
-  c.walls.resize(count(16));
+  c.walls.resize(count(32));
   for (WallHistory& h : c.walls) {
     h.i = r.i32();
     h.seg = r.i32();
     h.shear = r.f64();
+    h.fn = r.f64();
+    h.fs = r.f64();
     check_id(h.i, n);
     check_id(h.seg, c.segment_count);
   }

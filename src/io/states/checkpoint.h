@@ -6,7 +6,7 @@
 //
 // Format 4 (debrisbox 0.6): str magic "debrisbox-checkpoint", u32 format, str program version, scene name,
 // scene hash, f64 dt, time origin, u64 steps, removed, wall segments, the particle arrays, the velocities at the
-// next step (empty under the lagged scheme), the pair and wall histories, then u64 observer blocks, each str name
+// next step (empty under the lagged scheme), the pair and wall histories (i32 i, j or element, f64 shear, fn, fs), then u64 observer blocks, each str name
 // and str bytes. Older formats lack state a resume needs (1 the observers, 2 the rolling-resistance ledger, 3 the
 // velocities at the step), so they are refused.
 #pragma once
@@ -38,8 +38,8 @@ struct Checkpoint {
   // Particle state; masses are not stored: they follow from radius and the scene's density.
   std::vector<double> x, y, vx, vy, angle, omega, radius;
   std::vector<std::uint8_t> fixed, alive;
-  // The velocities the next step's velocity-dependent terms take (sim/simulation.h, "The velocity at the step"):
-  // each empty, or one per particle.
+  // The velocities half a step on that the next step starts from (sim/simulation.h, "The velocity at the step"):
+  // each empty (the lagged scheme), or one per particle.
   std::vector<double> vx_step, vy_step, omega_step;
   std::vector<PairHistory> pairs;
   std::vector<WallHistory> walls;

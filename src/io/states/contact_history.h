@@ -1,5 +1,6 @@
 // The history of a touching contact as files carry it (checkpoints): which disks or which disk and wall
-// element, and the tangential spring's stretch. Plain records, so that the file formats need not know the
+// element, the tangential spring's stretch, and the law's forces of the last step (the semi-implicit scheme's,
+// model/contact_law.h; recorded under both). Plain records, so that the file formats need not know the
 // simulation that keeps them.
 #pragma once
 
@@ -9,11 +10,15 @@ namespace debrisbox {
 
 struct PairHistory {
   std::int32_t i, j;
-  double shear;  // m
+  double shear;   // m
+  double fn = 0;  // N
+  double fs = 0;  // N
 };
 struct WallHistory {
   std::int32_t i, seg;
-  double shear;  // m
+  double shear;   // m
+  double fn = 0;  // N
+  double fs = 0;  // N
 };
 
 }  // namespace debrisbox

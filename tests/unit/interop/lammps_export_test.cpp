@@ -83,19 +83,25 @@ TEST(LammpsExport, AWallAcrossTheBoxIsAnExactPlaneAndOnlyTheLawsDifferencesAreSt
   EXPECT_CONTAINS(in, "fix wall1_mobile mobile wall/gran/region granular " +
                           lammps_law_words(lammps_law(scene.particle_wall, "pair.json", "/contact/particle_wall")) +
                           " region wall1\n");
-  ASSERT_EQ(deck.approximations.size(), 2u) << "the spin's lever and the Coulomb cap with a dashpot";
+  ASSERT_EQ(deck.approximations.size(), 3u) << "the spin's lever, the Coulomb cap with a dashpot, the velocity scheme";
   EXPECT_CONTAINS(deck.approximations[0], "the tangential relative velocity");
   EXPECT_CONTAINS(deck.approximations[1], "the Coulomb cap with a tangential dashpot");
+  EXPECT_CONTAINS(deck.approximations[2], "the velocity at the step: LAMMPS's granular styles take the half-step");
   EXPECT_CONTAINS(in, "# Approximations (each stated):\n#  - the tangential relative velocity");
+  // Under the lagged scheme LAMMPS takes the same velocity: nothing to state.
+  Scene lagged = scene;
+  lagged.integration.scheme = VelocityScheme::lagged;
+  TempDir other("lammps_export_lagged");
+  EXPECT_EQ(export_lammps(lagged, initial_state(lagged), other.path()).approximations.size(), 2u);
 }
 
 TEST(LammpsExport, AShorterWallIsAStatedRowOfWallDisksAndTheBoxGrowsToHoldThem) {
   TempDir dir("lammps_export");
   const Scene scene = two_disks("4");
   const LammpsDeck deck = export_lammps(scene, initial_state(scene), dir.path());
-  ASSERT_EQ(deck.approximations.size(), 4u);
+  ASSERT_EQ(deck.approximations.size(), 5u);
   EXPECT_CONTAINS(deck.approximations[0], "wall \"floor\" (2 points, 14 m) has no exact LAMMPS counterpart");
-  EXPECT_CONTAINS(deck.approximations[3], "the box is the domain grown to hold the wall disks");
+  EXPECT_CONTAINS(deck.approximations[4], "the box is the domain grown to hold the wall disks");
   const std::string data = read_text(deck.data);
   // 14 m of disks of radius 0.05 (half the smallest mobile radius), at most 0.1 m apart, both ends: 141.
   EXPECT_CONTAINS(data, "\n143 atoms\n");

@@ -63,6 +63,7 @@ TEST(CheckpointState, TheStateComesBackWithTheDensitysMassesAndContinuesBitForBi
   EXPECT_DOUBLE_EQ(checkpoint_state(c, 1000).mass[0], 0.5 * back.mass[0]) << "masses follow the density given";
   const auto b = make_simulation(s, back, c.time_origin, c.steps);
   b->restore_history(c.pairs, c.walls);
+  b->restore_step_velocity(c.vx_step, c.vy_step, c.omega_step);
   b->restore_removed(c.removed);
   for (int k = 0; k < 500; ++k) {
     a->step();

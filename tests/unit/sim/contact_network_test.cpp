@@ -41,18 +41,33 @@ TEST(ContactNetwork, CountsTouchingPairsAndWallsPerDisk) {
 }
 
 TEST(ContactNetwork, ALinkCarriesTheLawsNormalForceForTheState) {
-  const Scene scene = row_on_floor();
-  auto sim = make_simulation(scene, initial_state(scene));
-  sim->step();
-  const ContactNetwork net = measure_contact_network(*sim, true);
-  ASSERT_EQ(net.links.size(), 1u);
-  EXPECT_EQ(net.links[0].i, 0);
-  EXPECT_EQ(net.links[0].j, 1);
-  const ParticleState& s = sim->state();
-  const double dx = s.x[1] - s.x[0], dy = s.y[1] - s.y[0], d = std::hypot(dx, dy);
-  const double vn = ((s.vx[1] - s.vx[0]) * dx + (s.vy[1] - s.vy[0]) * dy) / d;
-  EXPECT_LT(vn, 0.0) << "approaching: the dashpot adds to the spring";
-  EXPECT_NEAR(net.links[0].normal_force, 1e6 * (1.0 - d) - 100.0 * vn, 1e-9 * 1e4);
+  for (const VelocityScheme scheme : {VelocityScheme::lagged, VelocityScheme::semi_implicit}) {
+    Scene scene = row_on_floor();
+    scene.integration.scheme = scheme;
+    auto sim = make_simulation(scene, initial_state(scene));
+    sim->step();
+    sim->step();
+    const ContactNetwork net = measure_contact_network(*sim, true);
+    ASSERT_EQ(net.links.size(), 1u);
+    EXPECT_EQ(net.links[0].i, 0);
+    EXPECT_EQ(net.links[0].j, 1);
+    const ParticleState& s = sim->state();
+    const double dx = s.x[1] - s.x[0], dy = s.y[1] - s.y[0], d = std::hypot(dx, dy);
+    // The velocity the next step's dashpot takes: v(t - dt/2) under the lagged scheme; under the semi-implicit one
+    // the velocity half a step on, less this contact's last force's share of it, plus its spring's now, over
+    // 1 + h w eta (model/contact_law.h; eta = 100 N s/m, kn = 1e6 N/m).
+    const std::vector<double>&ux = sim->step_vx(), &uy = sim->step_vy();
+    double vn = ((ux[1] - ux[0]) * dx + (uy[1] - uy[0]) * dy) / d;
+    if (scheme == VelocityScheme::semi_implicit) {
+      ASSERT_EQ(sim->pair_history().size(), 1u);
+      const double hw = 0.5 * scene.time.dt * (s.inv_mass[0] + s.inv_mass[1]);
+      vn = (vn + hw * (1e6 * (1.0 - d) - sim->pair_history()[0].fn)) / (1.0 + hw * 100.0);
+    } else {
+      EXPECT_EQ(ux, s.vx);
+    }
+    EXPECT_LT(vn, 0.0) << "approaching: the dashpot adds to the spring";
+    EXPECT_NEAR(net.links[0].normal_force, 1e6 * (1.0 - d) - 100.0 * vn, 1e-9 * 1e4) << (scheme == VelocityScheme::lagged ? "lagged" : "semi_implicit");
+  }
 }
 
 }  // namespace

@@ -8,9 +8,9 @@
 // changes by f . (v(t - dt/2) + v(t + dt/2)) / 2 dt. Under the lagged scheme that velocity is v(t - dt/2), and
 // over one contact of a head-on pair the difference sums to eta dt / 4 (vn_in^2 - vn_out^2) (a telescoping sum),
 // which is zeta w0 dt of the energy the dashpot dissipated (w0 = sqrt(kn / m_eff), eta = 2 zeta sqrt(m_eff kn)): a
-// first-order term, positive (the ledger overstates what a decelerating dashpot took). Under the predicted
-// scheme (the default) it is the velocity at the step, which differs from the mid-step mean by O(dt^2): the
-// residual is second order, as the springs' own error is.
+// first-order term, positive (the ledger overstates what a decelerating dashpot took). Under the semi-implicit
+// scheme (the default) it is the mean of v(t - dt/2) and v(t + dt/2) as the contact's own spring-dashpot makes them,
+// which for a lone pair is the leapfrog's mean exactly: the residual is second order, the springs' own error.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -40,7 +40,7 @@ constexpr double kRadius = 0.3, kDensity = 2500.0, kKn = 9e6;
 const double kMass = kDensity * M_PI * kRadius * kRadius;
 
 // A head-on pair at 1 m/s relative speed, without gravity; steps until they are apart again.
-std::unique_ptr<Simulation> collided_pair(const char* damping, double dt, const char* scheme = "predicted") {
+std::unique_ptr<Simulation> collided_pair(const char* damping, double dt, const char* scheme = "semi_implicit") {
   char json[2048];
   std::snprintf(json, sizeof json, R"({
     "gravity": [0, 0], "integration": {"scheme": "%s"},
@@ -76,7 +76,7 @@ TEST(EnergyLedger, RestitutionPairClosesWithinTheLaggedDashpotsBookkeepingTerm) 
   EXPECT_LT(residual(*sim) / l.work_done(), zeta * w0 * dt);
 }
 
-TEST(EnergyLedger, RestitutionPairClosesToSecondOrderUnderThePredictedScheme) {
+TEST(EnergyLedger, RestitutionPairClosesToSecondOrderUnderTheSemiImplicitScheme) {
   // The lagged scheme's first-order term, zeta w0 dt of the work (5.4e-4 here), is gone: what is left is below
   // (w0 dt)^2 of the work (2.5e-6; measured 1.9e-6), as for the springs alone.
   const double dt = 1e-5, w0 = std::sqrt(kKn / (kMass / 2));
@@ -84,14 +84,14 @@ TEST(EnergyLedger, RestitutionPairClosesToSecondOrderUnderThePredictedScheme) {
   const double v_out = sim->state().vx[1] - sim->state().vx[0], m_eff = kMass / 2;
   const double lost = 0.5 * m_eff * (1.0 - v_out * v_out);
   const EnergyLedger l = sim->ledger();
-  std::printf("restitution pair, predicted: lost %.6g, normal dashpot %.6g, residual %.3g of the work\n", lost,
+  std::printf("restitution pair, semi-implicit: lost %.6g, normal dashpot %.6g, residual %.3g of the work\n", lost,
               l.normal_damping, residual(*sim) / l.work_done());
   EXPECT_LT(std::abs(residual(*sim)) / l.work_done(), (w0 * dt) * (w0 * dt));
   EXPECT_NEAR(l.normal_damping, lost, (w0 * dt) * (w0 * dt) * lost);
 }
 
 // The observed order: the least-squares slope of log |residual| against log dt over dt, dt/2, dt/4, dt/8.
-double observed_order(const char* damping, const char* scheme = "predicted") {
+double observed_order(const char* damping, const char* scheme = "semi_implicit") {
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   int n = 0;
   for (double dt : {4e-5, 2e-5, 1e-5, 5e-6}) {
@@ -118,9 +118,9 @@ TEST(EnergyLedger, DampedPairResidualShrinksAsDtUnderTheLaggedScheme) {
   EXPECT_NEAR(order, 1.0, 0.05);
 }
 
-TEST(EnergyLedger, DampedPairResidualShrinksAsDtSquaredUnderThePredictedScheme) {
+TEST(EnergyLedger, DampedPairResidualShrinksAsDtSquaredUnderTheSemiImplicitScheme) {
   const double order = observed_order(R"("restitution": 0.5)");
-  std::printf("damped pair, predicted: observed order %.2f\n", order);
+  std::printf("damped pair, semi-implicit: observed order %.2f\n", order);
   EXPECT_GT(order, 1.8);
   EXPECT_LT(order, 2.2);
 }

@@ -91,25 +91,22 @@ TEST(StepLimit, UndampedIsTwiceRootOfMassOverStiffness) {
 }
 
 TEST(StepLimit, DampingLowersItByTheCentralDifferenceFactor) {
-  // Lagged: particle-particle: eta_n = 400 on kn = 1e6 at m = 2 kg is zeta = 400 / (2 sqrt(2e6)) = 0.1414;
+  // particle-particle: eta_n = 400 on kn = 1e6 at m = 2 kg is zeta = 400 / (2 sqrt(2e6)) = 0.1414;
   // particle-wall: e = 0.5, zeta = 0.2155, the larger. critical = 2e-3 (sqrt(1 + z^2) - z) = 1.61499e-3.
-  const std::string lagged = R"(, "integration": {"scheme": "lagged"})";
-  const StepLimit l = step_limit(ModelTerms::from_scene(scene(kMixed, lagged)), 2.0);
+  const StepLimit l = step_limit(ModelTerms::from_scene(scene(kMixed)), 2.0);
   EXPECT_NEAR(l.zeta_max, 0.2154537619662468, 1e-15);
   EXPECT_NEAR(l.critical, 0.0016149862402159857, 1e-15);
+  // The same under either scheme (model_terms.cpp says why).
+  const std::string lagged = R"(, "integration": {"scheme": "lagged"})";
+  EXPECT_EQ(step_limit(ModelTerms::from_scene(scene(kMixed, lagged)), 2.0).critical, l.critical);
   // A heavier dashpot on the particle-particle class takes over: eta_n = 2000, zeta = 1/sqrt(2),
   // critical = 2e-3 (sqrt(3/2) - 1/sqrt(2)) = 1.035276e-3.
   const std::string heavy = R"({
     "particle_particle": {"kn": 1e6, "ks": 5e5, "mu": 0.5, "eta_n": 2000, "eta_s": 0},
     "particle_wall": {"kn": 2e6, "ks": 1e6, "mu": 0.3, "restitution": 0.5}})";
-  const StepLimit h = step_limit(ModelTerms::from_scene(scene(heavy, lagged)), 2.0);
+  const StepLimit h = step_limit(ModelTerms::from_scene(scene(heavy)), 2.0);
   EXPECT_NEAR(h.zeta_max, 1.0 / std::sqrt(2.0), 1e-15);
   EXPECT_NEAR(h.critical, 0.001035276180410083, 1e-15);
-  // Predicted (the default): the lagged factor at twice the damping ratio, 2e-3 (sqrt(1 + 4 z^2) - 2 z):
-  // 1.31596e-3 at z = 0.2155, 2e-3 (sqrt(3) - sqrt(2)) = 6.3567e-4 at z = 1/sqrt(2).
-  EXPECT_NEAR(step_limit(ModelTerms::from_scene(scene(kMixed)), 2.0).critical, 0.0013159648254754135, 1e-15);
-  EXPECT_NEAR(step_limit(ModelTerms::from_scene(scene(heavy)), 2.0).critical, 2e-3 * (std::sqrt(3.0) - std::sqrt(2.0)),
-              1e-15);
   // The damping ratio of a dashpot falls with the mass it acts on: at m_min = 8 kg, 2000 / (2 sqrt(8e6)).
   EXPECT_NEAR(step_limit(ModelTerms::from_scene(scene(heavy)), 8.0).zeta_max, 1.0 / std::sqrt(8.0), 1e-15);
 }
@@ -146,14 +143,16 @@ TEST(StepLimit, IsTheEnginesStabilityLimitForADampedContactUnderTheLaggedScheme)
   EXPECT_GT(late_amplitude(1.02, "lagged"), 100.0);
 }
 
-TEST(StepLimit, IsTheEnginesStabilityLimitForADampedContactUnderThePredictedScheme) {
-  // The roots of L^3 + (h^2 + 3 zeta h - 2) L^2 + (1 - 4 zeta h) L + zeta h at zeta = 0.2155 (model_terms.cpp):
-  // modulus 0.90 per step at 0.97 of its limit, 0.98 at 0.995, 1.07 at 1.02 and 1.18 at 1.05 (over the ~50
-  // steps to the late window: 6e-3, 0.4, 28 and 4e3).
-  EXPECT_LT(late_amplitude(0.97, "predicted"), 2e-2);
-  EXPECT_LT(late_amplitude(0.995, "predicted"), 1.0);
-  EXPECT_GT(late_amplitude(1.02, "predicted"), 10.0);
-  EXPECT_GT(late_amplitude(1.05, "predicted"), 1e3);
+TEST(StepLimit, ALoneContactIsStableUpToTheUndampedLimitUnderTheSemiImplicitScheme) {
+  // The semi-implicit scheme takes the lone contact's dashpot at the mean of v(t -+ dt/2):
+  //   (1 + zeta h) L^2 + (h^2 - 2) L + (1 - zeta h) = 0,  h = w dt,
+  // whose roots leave the unit circle through -1 at h = 2 whatever zeta: 1.241 of the damped (lagged) limit at
+  // zeta = 0.2155. Largest root modulus: 0.64 per step at 1.2 of the damped limit (2e-10 over 50 steps),
+  // 1.15 at 1.26 (1e3 over 50 steps). The refusal keeps the damped limit (model_terms.cpp says why).
+  EXPECT_LT(late_amplitude(1.2, "semi_implicit"), 1e-3);
+  EXPECT_GT(late_amplitude(1.26, "semi_implicit"), 100.0);
+  // Beyond the damped limit the lagged scheme grows (the test above), the semi-implicit one does not.
+  EXPECT_GT(late_amplitude(1.2, "lagged"), 1e3);
 }
 
 // ---- materials (MaterialLaws) ------------------------------------------------------------------------
@@ -222,7 +221,7 @@ TEST(MaterialLaws, TheStepLimitIsTheStiffestAndMostDampedOfEveryLaw) {
   const StepLimit d = step_limit(ModelTerms::from_scene(laws_scene("{" + undamped + R"(, "pairs": [
       {"materials": ["a", "a"], "kn": 1e6, "ks": 5e5, "mu": 0.5, "restitution": 0.5}]})")), 2.0);
   EXPECT_NEAR(d.zeta_max, 0.2154537619662468, 1e-15);  // e = 0.5
-  EXPECT_NEAR(d.critical, 2e-3 * (std::sqrt(1.0 + 4.0 * d.zeta_max * d.zeta_max) - 2.0 * d.zeta_max), 1e-15);
+  EXPECT_NEAR(d.critical, 2e-3 * (std::sqrt(1.0 + d.zeta_max * d.zeta_max) - d.zeta_max), 1e-15);
 }
 
 // 82 disks poured into a box with water, rolling resistance and a wall probe, once with no materials and once

@@ -140,6 +140,7 @@ TEST(Simulation, RestoredHistoriesLetASecondSimulationContinueBitForBit) {
   ASSERT_FALSE(a->wall_history().empty());
   const auto b = make_simulation(s, a->state(), a->time_origin(), a->steps());
   b->restore_history(a->pair_history(), a->wall_history());
+  b->restore_step_velocity(a->step_vx(), a->step_vy(), a->step_omega());
   const auto forgetful = make_simulation(s, a->state(), a->time_origin(), a->steps());
   for (int k = 0; k < 500; ++k) {
     a->step();

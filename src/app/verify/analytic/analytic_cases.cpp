@@ -1,5 +1,6 @@
 #include "app/verify/analytic/analytic_cases.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -28,23 +29,34 @@ const double kTheta = 30.0 * M_PI / 180.0;
 
 std::string short_num(double v) { return format_double(v, "%g"); }
 
+// What a case is run with: Δt/Δt_c and the scheme the velocity-dependent terms take the velocity at the step by.
+struct CaseRun {
+  double ratio = 0.0;
+  VelocityScheme scheme = VelocityScheme::semi_implicit;
+};
+
+// The order of a quantity that the dashpots, the slip or the drag shape: the scheme's.
+int shaped_order(const CaseRun& run) { return run.scheme == VelocityScheme::semi_implicit ? 2 : 1; }
+
 // A case's scene as loaded, the state it starts from (which a case may still adjust: positions that depend
-// on Δt) and Δt = ratio Δt_c, Δt_c from step_limit for the scene's lightest mobile disk as `check` computes it.
+// on Δt) and Δt = ratio Δt_c, Δt_c from step_limit for the scene's lightest mobile disk as `check` computes it
+// (the same for both schemes).
 struct CaseScene {
   Scene scene;
   ParticleState state;
   double dt = 0.0;
 };
 
-CaseScene case_scene(const std::string& json, double ratio) {
+CaseScene case_scene(const std::string& json, const CaseRun& run) {
   CaseScene c{load_scene_text(json, "verify.json"), {}, 0.0};
   c.state = initial_state(c.scene);
   double m_min = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < c.state.size(); ++i) {
     if (c.state.mobile(i)) m_min = std::min(m_min, c.state.mass[i]);
   }
-  c.dt = ratio * step_limit(ModelTerms::from_scene(c.scene), m_min).critical;
+  c.dt = run.ratio * step_limit(ModelTerms::from_scene(c.scene), m_min).critical;
   c.scene.time.dt = c.dt;
+  c.scene.integration.scheme = run.scheme;
   return c;
 }
 
@@ -63,12 +75,13 @@ const char* const kTimeJson = R"("time": {"dt": 1e-4, "end": 10, "output_interva
 const char* const kConstantForces = "no dt error: every force is constant in the measured phase, so the errors are rounding";
 
 AnalyticResult result(const std::string& case_name, const std::string& quantity, const std::string& closed_form,
-                      double ratio, double dt, double expected, double measured, int order, std::string note = {}) {
+                      const CaseRun& run, double dt, double expected, double measured, int order, std::string note = {}) {
   AnalyticResult r;
+  r.scheme = scheme_name(run.scheme);
   r.case_name = case_name;
   r.quantity = quantity;
   r.closed_form = closed_form;
-  r.dt_ratio = ratio;
+  r.dt_ratio = run.ratio;
   r.dt = dt;
   r.expected = expected;
   r.measured = measured;
@@ -121,22 +134,30 @@ struct ClippedImpact {
 
 // --- restitution and contact duration: a head-on pair (m_eff = m/2), no gravity ---------------------------
 
-std::vector<AnalyticResult> restitution_case(double e, double ratio) {
+std::vector<AnalyticResult> restitution_case(double e, const CaseRun& run) {
   const std::string json = R"({"gravity": [0, 0],
     "particles": {"list": [{"position": [0, 0], "radius": 0.3, "velocity": [0.5, 0]},
                            {"position": [0.7, 0], "radius": 0.3, "velocity": [-0.5, 0]}]},
     )" + law_json(0.1, e) + ",\n" + kTimeJson + "}";
-  CaseScene c = case_scene(json, ratio);
+  CaseScene c = case_scene(json, run);
   const double v = 1.0, gap = half_step_gap(v, c.dt);
   c.state.x[1] = 2.0 * kR + gap;
   auto sim = start(c);
   const ClippedImpact impact(e, kMass / 2.0, v);
   const ParticleState& s = sim->state();
-  // The normal force the next step computes from this state (x at t, v at t - Δt/2), before the clip: its
-  // zero crossing, interpolated between the two steps around it, ends the contact.
+  // The normal force the next step computes from this state (x at t, the velocity at t as the scheme takes it:
+  // under the semi-implicit scheme the contact's own, from the velocity half a step on and its last force),
+  // before the clip: its zero crossing, interpolated between the two steps around it, ends the contact.
+  const std::vector<double>& u = sim->step_vx();
   const auto trial = [&] {
     const double overlap = 2.0 * kR - (s.x[1] - s.x[0]);
-    return std::pair{overlap, kKn * overlap - impact.eta * (s.vx[1] - s.vx[0])};
+    double vn = u[1] - u[0];
+    if (run.scheme == VelocityScheme::semi_implicit) {
+      double f_last = 0.0;
+      for (const PairHistory& h : sim->pair_history()) f_last = h.fn;
+      vn = semi_implicit_velocity(vn, f_last, kKn * std::max(overlap, 0.0), impact.eta, 2.0 / kMass, 0.5 * c.dt);
+    }
+    return std::pair{overlap, kKn * overlap - impact.eta * vn};
   };
   double t_end = kNaN, previous = 0.0, t_previous = 0.0;
   bool touched = false;
@@ -148,7 +169,13 @@ std::vector<AnalyticResult> restitution_case(double e, double ratio) {
     if (touched && std::isnan(t_end) && force <= 0.0) {
       t_end = t_previous + c.dt * previous / (previous - force);
     }
-    if (!std::isnan(t_end) && overlap < 0.0) break;
+    if (!std::isnan(t_end) && overlap < 0.0) {
+      // Apart. The semi-implicit scheme gives a contact that ends between two steps the impulse its end still
+      // owes at the next one (model/contact_law.h, contact_end_force): the pair leaves after that step (under
+      // the lagged scheme the step changes nothing).
+      sim->step();
+      break;
+    }
     previous = force;
     t_previous = sim->time();
   }
@@ -156,20 +183,24 @@ std::vector<AnalyticResult> restitution_case(double e, double ratio) {
   // With light damping the lag's first-order term is small (4.6e-5 at 0.01 for e = 0.9) and the truncation
   // at the contact's end shows: the last kick holds the force over a whole step while it falls to zero inside
   // it, which costs up to |dfn/dt| Δt²/8 of impulse, (ω0 Δt)²/8 of e, by an amount that changes with where
-  // the end falls between two steps.
-  const bool light = e > 0.7;
+  // the end falls between two steps. The semi-implicit scheme gives that impulse back (contact_end_force), exactly
+  // for a force linear through zero; what remains is below 5e-4 and scatters above dt/dt_c ~ 0.05.
+  const bool light = e > 0.7 && run.scheme == VelocityScheme::lagged;
+  const bool light_semi = e > 0.7 && run.scheme == VelocityScheme::semi_implicit;
   const std::string e_note = light ? "first order (the dashpot's lag) only below dt/dt_c ~ 0.003; above, the end of the "
                                      "contact falling between steps adds up to (omega0 dt)^2/8, varying with dt: the errors scatter"
-                                   : "";
+                             : light_semi ? "second order below dt/dt_c ~ 0.05; above, the errors (below 5e-4) scatter with where the "
+                                            "contact's end falls between steps"
+                                          : "";
   const std::string t_note = light ? "first order (lag) plus the leapfrog's second-order frequency error of the same sign: "
                                      "a slope between 1 and 2 over 0.01..0.2"
                                    : "";
   const std::string of = " (zeta " + format_double(impact.zeta, "%.4f") + " from e = " + short_num(e) + ", m_eff = m/2)";
   return {result(name, "restitution e=" + short_num(e),
                  "e_clip = exp(-b phi)(b sin phi - cos phi), b = zeta/sqrt(1-zeta^2), tan phi = -2 zeta sqrt(1-zeta^2)/(1-2 zeta^2)" + of,
-                 ratio, c.dt, impact.e, (s.vx[1] - s.vx[0]) / v, 1, e_note),
+                 run, c.dt, impact.e, (s.vx[1] - s.vx[0]) / v, shaped_order(run), e_note),
           result(name, "contact duration e=" + short_num(e), "t_c = phi/omega_d, omega_d = sqrt(kn/m_eff) sqrt(1-zeta^2)" + of,
-                 ratio, c.dt, impact.t_c, t_end - gap / v, 1, t_note)};
+                 run, c.dt, impact.t_c, t_end - gap / v, shaped_order(run), t_note)};
 }
 
 // --- a disk on a 30 degree incline (one wall element), rolling or sliding ------------------------------------
@@ -191,7 +222,7 @@ struct InclineMotion {
 double incline_overlap() { return kMass * kG * std::cos(kTheta) / kKn; }
 double incline_lever() { return kR - 0.5 * incline_overlap(); }
 
-InclineMotion run_incline(double mu, double x0, double ratio) {
+InclineMotion run_incline(double mu, double x0, const CaseRun& run) {
   const double ux = std::cos(kTheta), uy = -std::sin(kTheta), nx = -uy, ny = ux;
   const double d = incline_overlap();
   const double px = x0 + 2.0 * ux + (kR - d) * nx, py = 2.0 * uy + (kR - d) * ny;
@@ -201,7 +232,7 @@ InclineMotion run_incline(double mu, double x0, double ratio) {
                            format_exact(x0 + 60.0 * ux) + ", " + format_exact(60.0 * uy) +
                            R"(]], "element_length": 1000}]},
     )" + law_json(mu, 0.05) + ",\n" + kTimeJson + "}";
-  const CaseScene c = case_scene(json, ratio);
+  const CaseScene c = case_scene(json, run);
   auto sim = start(c);
   const ParticleState& s = sim->state();
   std::vector<double> t, v, w;
@@ -218,29 +249,29 @@ InclineMotion run_incline(double mu, double x0, double ratio) {
 
 const char* const kLeverNote = ", L = r - delta/2, delta = m g cos(theta)/kn";
 
-std::vector<AnalyticResult> incline_rolling_case(double x0, double ratio) {
-  const InclineMotion got = run_incline(0.5, x0, ratio);
+std::vector<AnalyticResult> incline_rolling_case(double x0, const CaseRun& run) {
+  const InclineMotion got = run_incline(0.5, x0, run);
   const double lever = incline_lever();
   const double a = kG * std::sin(kTheta) / (1.0 + kR * kR / (2.0 * lever * lever));
   const std::string far = x0 != 0.0 ? " 10 km" : "";
   return {result("incline rolling" + far, "incline rolling acceleration" + (x0 != 0.0 ? std::string(", 10 km from the origin") : ""),
                  std::string("a = g sin(theta)/(1 + r^2/(2 L^2)), theta = 30 deg, mu = 0.5") + kLeverNote +
                      " (2/3 g sin(theta) for L = r)",
-                 ratio, got.dt, a, got.a, 0)};
+                 run, got.dt, a, got.a, 0)};
 }
 
-std::vector<AnalyticResult> incline_sliding_case(double x0, double ratio) {
+std::vector<AnalyticResult> incline_sliding_case(double x0, const CaseRun& run) {
   constexpr double kMu = 0.1;
-  const InclineMotion got = run_incline(kMu, x0, ratio);
+  const InclineMotion got = run_incline(kMu, x0, run);
   const double a = kG * (std::sin(kTheta) - kMu * std::cos(kTheta));
   const double alpha = 2.0 * kMu * kG * std::cos(kTheta) * incline_lever() / (kR * kR);
   const std::string far = x0 != 0.0 ? " 10 km" : "";
   const std::string where = x0 != 0.0 ? ", 10 km from the origin" : "";
   const std::string name = "incline sliding" + far;
   return {result(name, "incline sliding acceleration" + where, "a = g (sin(theta) - mu cos(theta)), theta = 30 deg, mu = 0.1",
-                 ratio, got.dt, a, got.a, 0),
+                 run, got.dt, a, got.a, 0),
           result(name, "incline sliding angular acceleration" + where,
-                 std::string("alpha = 2 mu g cos(theta) L / r^2, mu = 0.1") + kLeverNote, ratio, got.dt, alpha, got.alpha, 0)};
+                 std::string("alpha = 2 mu g cos(theta) L / r^2, mu = 0.1") + kLeverNote, run, got.dt, alpha, got.alpha, 0)};
 }
 
 // --- slide-to-roll: a disk launched without spin along a floor ----------------------------------------------
@@ -250,13 +281,17 @@ std::vector<AnalyticResult> incline_sliding_case(double x0, double ratio) {
 //   t = v0 / (μ g (1 + 2 L²/r²))   (v0 / (3 μ g) for L = r),
 // and the angular momentum about the contact point, m v L + I ω, is conserved throughout (every contact force
 // passes through it or acts at it), so the disk rolls on at v = v0 / (1 + r²/(2 L²)) (2 v0 / 3 for L = r).
-// While it slips every force is constant, so the step reproduces both exactly; the slip is read at each
-// step (x at t, v at t - Δt/2, as the law computes it) and its zero crossing interpolated between the two
-// steps around it. (Reading the velocities as v(t - Δt/2) instead would put the crossing Δt/2 earlier: the
-// scene's initial velocity is the leapfrog's v(-Δt/2).) The speed is read at 1.5 s, once the tangential
-// spring that takes over at the transition has relaxed (rate ~60/s).
+// While it slips every force is constant, so the step reproduces the motion exactly. A scene's velocity is the
+// leapfrog's v(-Δt/2): the disk was released half a step before t = 0, and its slip stops at t - Δt/2. The slip
+// is read at each step as the law computes it (x at t, the velocity at the step as the scheme takes it) and its
+// zero crossing interpolated between the two steps around it. The semi-implicit scheme starts from the velocity
+// half a step on at the last step's accelerations, which is exact under constant forces, so it meets t - Δt/2 to rounding; the lagged scheme sees the slip of half a step
+// before and stops it half a step late, at t: a first-order error, Δt/2 (before 0.6 that lateness and the
+// release half a step early were both left out of the closed form, and cancelled). The speed is read at 1.5 s,
+// once the tangential spring that takes over at the transition has relaxed (rate ~60/s): the angular momentum
+// about the contact point does not depend on when the slip stopped, so both schemes meet it to rounding.
 
-std::vector<AnalyticResult> slide_to_roll_case(double ratio) {
+std::vector<AnalyticResult> slide_to_roll_case(const CaseRun& run) {
   constexpr double kMu = 0.2, kV0 = 2.0;
   const double d = kMass * kG / kKn, lever = kR - 0.5 * d, lambda2 = lever * lever / (kR * kR);
   const std::string json = R"({"gravity": [0, -9.81],
@@ -264,10 +299,11 @@ std::vector<AnalyticResult> slide_to_roll_case(double ratio) {
                            format_exact(kV0) + R"(, 0]}]},
     "geometry": {"walls": [{"name": "floor", "points": [[-5, 0], [100, 0]], "element_length": 1000}]},
     )" + law_json(kMu, 0.05) + ",\n" + kTimeJson + "}";
-  const CaseScene c = case_scene(json, ratio);
+  const CaseScene c = case_scene(json, run);
   auto sim = start(c);
   const ParticleState& s = sim->state();
-  const auto slip = [&] { return s.vx[0] + s.omega[0] * (kR - 0.5 * (kR - s.y[0])); };
+  const std::vector<double>&u = sim->step_vx(), &uw = sim->step_omega();
+  const auto slip = [&] { return u[0] + uw[0] * (kR - 0.5 * (kR - s.y[0])); };
   double previous = slip(), t_previous = 0.0, t_roll = kNaN;
   while (sim->time() < 1.5 - 1e-9) {
     sim->step();
@@ -277,10 +313,13 @@ std::vector<AnalyticResult> slide_to_roll_case(double ratio) {
     t_previous = sim->time();
   }
   const std::string note = ", L = r - delta/2, delta = m g/kn, v0 = 2 m/s, mu = 0.2";
-  return {result("slide-to-roll", "slide-to-roll time", "t = v0/(mu g (1 + 2 L^2/r^2))" + note + " (v0/(3 mu g) for L = r)",
-                 ratio, c.dt, kV0 / (kMu * kG * (1.0 + 2.0 * lambda2)), t_roll, 0),
+  const bool lagged = run.scheme == VelocityScheme::lagged;
+  return {result("slide-to-roll", "slide-to-roll time",
+                 "t = v0/(mu g (1 + 2 L^2/r^2)) - dt/2" + note + ", released at -dt/2 (v0/(3 mu g) for L = r)", run, c.dt,
+                 kV0 / (kMu * kG * (1.0 + 2.0 * lambda2)) - 0.5 * c.dt, t_roll, lagged ? 1 : 0,
+                 lagged ? "first order: the lagged slip stops half a step late, dt/2 exactly" : ""),
           result("slide-to-roll", "slide-to-roll final speed", "v = v0/(1 + r^2/(2 L^2))" + note + " (2 v0/3 for L = r)",
-                 ratio, c.dt, kV0 * 2.0 * lambda2 / (1.0 + 2.0 * lambda2), s.vx[0], 0)};
+                 run, c.dt, kV0 * 2.0 * lambda2 / (1.0 + 2.0 * lambda2), s.vx[0], 0)};
 }
 
 // --- oblique impact on a wall (a floor), no gravity -----------------------------------------------------------
@@ -302,14 +341,14 @@ struct Oblique {
   double dvt = 0.0, domega = 0.0, dt = 0.0;
 };
 
-Oblique run_oblique(double vt, double mu, double ratio) {
+Oblique run_oblique(double vt, double mu, const CaseRun& run) {
   constexpr double kVn = 1.0;
   const std::string json = R"({"gravity": [0, 0],
     "particles": {"list": [{"position": [0, 0.31], "radius": 0.3, "velocity": [)" + format_exact(vt) + ", " +
                            format_exact(-kVn) + R"(]}]},
     "geometry": {"walls": [{"name": "floor", "points": [[-5, 0], [50, 0]], "element_length": 1000}]},
     )" + law_json(mu, 0.5) + ",\n" + kTimeJson + "}";
-  CaseScene c = case_scene(json, ratio);
+  CaseScene c = case_scene(json, run);
   c.state.y[0] = kR + half_step_gap(kVn, c.dt);
   auto sim = start(c);
   const ParticleState& s = sim->state();
@@ -318,23 +357,26 @@ Oblique run_oblique(double vt, double mu, double ratio) {
   for (long k = 0; k < max_steps; ++k) {
     sim->step();
     touched = touched || s.y[0] < kR;
-    if (touched && s.y[0] > kR) break;
+    if (touched && s.y[0] > kR) {
+      sim->step();  // the end's impulse, owed at the step after it (restitution_case says why)
+      break;
+    }
   }
   return {s.vx[0] - vt, s.omega[0], c.dt};
 }
 
-std::vector<AnalyticResult> oblique_sliding_case(double ratio) {
+std::vector<AnalyticResult> oblique_sliding_case(const CaseRun& run) {
   constexpr double kVt = 1.0, kMu = 0.1, kVn = 1.0;
-  const Oblique got = run_oblique(kVt, kMu, ratio);
+  const Oblique got = run_oblique(kVt, kMu, run);
   const ClippedImpact impact(0.5, kMass, kVn);
   const double impulse = kMass * (1.0 + impact.e) * kVn;
   const double domega = -kMu / kInertia * (kR * impulse - 0.5 * impact.load_times_overlap());
   const std::string of = ", e_clip = " + format_double(impact.e, "%.6f") + " (e = 0.5), mu = 0.1, vt = 1 m/s, vn = 1 m/s";
   return {result("oblique impact sliding", "oblique sliding tangential velocity change", "dv_t = -mu (1 + e_clip) |v_n|" + of,
-                 ratio, got.dt, -kMu * (1.0 + impact.e) * kVn, got.dvt, 1),
+                 run, got.dt, -kMu * (1.0 + impact.e) * kVn, got.dvt, shaped_order(run)),
           result("oblique impact sliding", "oblique sliding spin change",
                  "d omega = -(mu/I) int fn (r - delta/2) dt = -(mu/I)(r m (1+e_clip)|v_n| - int fn delta dt/2)" + of,
-                 ratio, got.dt, domega, got.domega, 1)};
+                 run, got.dt, domega, got.domega, shaped_order(run))};
 }
 
 // Below Δt/Δt_c ~ 0.01 the lag's first-order error dominates; above it, the switches from stick to slip and the
@@ -342,16 +384,17 @@ std::vector<AnalyticResult> oblique_sliding_case(double ratio) {
 const char* const kStickNote = "first order below dt/dt_c ~ 0.01; above, where the stick-slip switches and the contact's "
                                "end fall between steps varies with dt and the errors scatter";
 
-std::vector<AnalyticResult> oblique_sticking_case(double ratio) {
+std::vector<AnalyticResult> oblique_sticking_case(const CaseRun& run) {
   constexpr double kVt = 0.2, kMu = 0.5, kVn = 1.0;
-  const Oblique got = run_oblique(kVt, kMu, ratio);
+  const Oblique got = run_oblique(kVt, kMu, run);
   const ObliqueOutcome ref = oblique_impact_reference(kR, kVt, kVn, 0.5, kMu, 1 << 16);
   const std::string of = "reference (no closed form): the model's continuous-time contact, normal motion exact, "
                          "tangential law at t_c/2^17 extrapolated; e = 0.5, mu = 0.5, vt = 0.2 m/s, vn = 1 m/s";
+  const std::string note = run.scheme == VelocityScheme::lagged ? kStickNote : "";
   return {result("oblique impact sticking", "oblique sticking tangential velocity change",
-                 "dv_t " + of + " (rigid sticking would give -vt/3)", ratio, got.dt, ref.dvt, got.dvt, 1, kStickNote),
-          result("oblique impact sticking", "oblique sticking spin change", "d omega " + of, ratio, got.dt, ref.domega,
-                 got.domega, 1, kStickNote)};
+                 "dv_t " + of + " (rigid sticking would give -vt/3)", run, got.dt, ref.dvt, got.dvt, shaped_order(run), note),
+          result("oblique impact sticking", "oblique sticking spin change", "d omega " + of, run, got.dt, ref.domega,
+                 got.domega, shaped_order(run), note)};
 }
 
 // --- a static stack: 10 disks on a floor -----------------------------------------------------------------------
@@ -364,7 +407,7 @@ std::vector<AnalyticResult> oblique_sticking_case(double ratio) {
 // 2e-11 of the top overlap at Δt/Δt_c = 0.01 (y = 5.7 m), growing as 1/Δt. (Measured: the state is frozen
 // from 4 s on, with |v| = 4.5e-12 m/s.)
 
-std::vector<AnalyticResult> static_stack_case(double ratio) {
+std::vector<AnalyticResult> static_stack_case(const CaseRun& run) {
   constexpr int kN = 10;
   std::string list;
   for (int k = 0; k < kN; ++k) {
@@ -377,7 +420,7 @@ std::vector<AnalyticResult> static_stack_case(double ratio) {
                 "particle_wall": {"kn": 9e6, "ks": 3e6, "mu": 0.5, "restitution": 0.05}},
     "damping": {"translational": 3e4, "rotational": 0},
     )" + std::string(kTimeJson) + "}";
-  const CaseScene c = case_scene(json, ratio);
+  const CaseScene c = case_scene(json, run);
   auto sim = start(c);
   while (sim->time() < 4.0 - 1e-9) sim->step();
   const ParticleState& s = sim->state();
@@ -394,9 +437,9 @@ std::vector<AnalyticResult> static_stack_case(double ratio) {
   const std::string form = "delta_k = (disks above contact k) m g / kn";
   const std::string note = "no dt error (an equilibrium); the floor is where a step moves a position by less than half an "
                            "ulp and the damping stops acting, C ulp(y)/(2 dt kn): it grows as 1/dt";
-  return {result("static stack", "stack overlap, floor contact (10 disks above)", form, ratio, c.dt, expected(1), overlap(1), 0, note),
-          result("static stack", "stack overlap, top contact (1 disk above)", form, ratio, c.dt, expected(kN), overlap(kN), 0, note),
-          result("static stack", "stack overlap, worst of the 10 contacts", form + " (the contact furthest off)", ratio, c.dt,
+  return {result("static stack", "stack overlap, floor contact (10 disks above)", form, run, c.dt, expected(1), overlap(1), 0, note),
+          result("static stack", "stack overlap, top contact (1 disk above)", form, run, c.dt, expected(kN), overlap(kN), 0, note),
+          result("static stack", "stack overlap, worst of the 10 contacts", form + " (the contact furthest off)", run, c.dt,
                  expected(worst), overlap(worst), 0, note)};
 }
 
@@ -404,17 +447,19 @@ std::vector<AnalyticResult> static_stack_case(double ratio) {
 //
 // Only the normal drag acts (paper eqs. 3-4): m_eff v' = -k v², k = CD a ρw / 2, a = 2r, hence
 // 1/v = 1/v0 + (k / m_eff) t. The measured slope is the least-squares slope of 1/v over 0 .. 0.5 s (where the
-// gap falls from 0.6 to ~0.2 m). The drag takes the last half step's velocity, so the step is explicit Euler
-// for v' = -c v² and 1/v grows by c Δt (1 + c v Δt + ...) per step: a first-order error of c v Δt.
+// gap falls from 0.6 to ~0.2 m). Under the lagged scheme the drag takes the last half step's velocity, so the
+// step is explicit Euler for v' = -c v² and 1/v grows by c Δt (1 + c v Δt + ...) per step: a first-order error
+// of c v Δt. Out of contact the semi-implicit scheme takes the velocity half a step on at the last step's
+// acceleration, v + (v - v_before)/2: the second-order Adams-Bashforth step.
 
-std::vector<AnalyticResult> drag_case(double ratio) {
+std::vector<AnalyticResult> drag_case(const CaseRun& run) {
   const std::string json = R"({"gravity": [0, 0],
     "particles": {"list": [{"position": [0, 0], "radius": 0.3, "velocity": [0.5, 0]},
                            {"position": [1.2, 0], "radius": 0.3, "velocity": [-0.5, 0]}]},
     "contact": {"particle_particle": {"kn": 9e6, "ks": 3e6, "mu": 0.1, "eta_n": 2e3, "eta_s": 1e3}},
     "water": {"density": 1500, "gap": 1.0, "drag_coefficients": [{"below_radius": 0.5, "cd": 0.70}, {"cd": 0.80}]},
     )" + std::string(kTimeJson) + "}";
-  const CaseScene c = case_scene(json, ratio);
+  const CaseScene c = case_scene(json, run);
   auto sim = start(c);
   const ParticleState& s = sim->state();
   std::vector<double> t{0.0}, inverse{1.0 / (s.vx[0] - s.vx[1])};
@@ -425,26 +470,26 @@ std::vector<AnalyticResult> drag_case(double ratio) {
   }
   const double slope = 0.70 * (2.0 * kR) * 1500.0 / (2.0 * (kMass / 2.0));
   return {result("drag decay", "drag decay slope of 1/v",
-                 "d(1/v)/dt = CD (2r) rho_w / (2 m_eff), CD = 0.70, rho_w = 1500 kg/m^3, m_eff = m/2", ratio, c.dt, slope,
-                 fit_line(t, inverse).slope, 1)};
+                 "d(1/v)/dt = CD (2r) rho_w / (2 m_eff), CD = 0.70, rho_w = 1500 kg/m^3, m_eff = m/2", run, c.dt, slope,
+                 fit_line(t, inverse).slope, shaped_order(run))};
 }
 
-using CaseRunner = std::function<std::vector<AnalyticResult>(double)>;
+using CaseRunner = std::function<std::vector<AnalyticResult>(const CaseRun&)>;
 
 const std::vector<std::pair<std::string, CaseRunner>>& cases() {
   static const std::vector<std::pair<std::string, CaseRunner>> all = {
-      {"restitution e=0.1", [](double r) { return restitution_case(0.1, r); }},
-      {"restitution e=0.5", [](double r) { return restitution_case(0.5, r); }},
-      {"restitution e=0.9", [](double r) { return restitution_case(0.9, r); }},
-      {"incline rolling", [](double r) { return incline_rolling_case(0.0, r); }},
-      {"incline sliding", [](double r) { return incline_sliding_case(0.0, r); }},
+      {"restitution e=0.1", [](const CaseRun& r) { return restitution_case(0.1, r); }},
+      {"restitution e=0.5", [](const CaseRun& r) { return restitution_case(0.5, r); }},
+      {"restitution e=0.9", [](const CaseRun& r) { return restitution_case(0.9, r); }},
+      {"incline rolling", [](const CaseRun& r) { return incline_rolling_case(0.0, r); }},
+      {"incline sliding", [](const CaseRun& r) { return incline_sliding_case(0.0, r); }},
       {"slide-to-roll", slide_to_roll_case},
       {"oblique impact sticking", oblique_sticking_case},
       {"oblique impact sliding", oblique_sliding_case},
       {"static stack", static_stack_case},
       {"drag decay", drag_case},
-      {"incline rolling 10 km", [](double r) { return incline_rolling_case(1.0e4, r); }},
-      {"incline sliding 10 km", [](double r) { return incline_sliding_case(1.0e4, r); }},
+      {"incline rolling 10 km", [](const CaseRun& r) { return incline_rolling_case(1.0e4, r); }},
+      {"incline sliding 10 km", [](const CaseRun& r) { return incline_sliding_case(1.0e4, r); }},
   };
   return all;
 }
@@ -466,7 +511,7 @@ ObliqueOutcome oblique_impact_reference(double r, double vt, double vn, double r
       // As the step computes a floor contact: n = (0, -1), t = (1, 0), vs = -vx - ω L, the disk gets -fs along x
       // and the torque -fs L.
       const double vs = -vx - w * lever;
-      const ContactForce f = spring_dashpot_coulomb(law, c, overlap, -impact.overlap_rate(t), vs, vs * h);
+      const ContactForce f = spring_dashpot_coulomb(law, c, overlap, {-impact.overlap_rate(t), vs, -impact.overlap_rate(t), vs, vs * h});
       vx -= h * f.fs / m;
       w -= h * f.fs * lever / inertia;
     }
@@ -482,14 +527,16 @@ std::vector<std::string> analytic_case_names() {
   return names;
 }
 
-std::vector<AnalyticResult> run_analytic_case(const std::string& name, double dt_ratio) {
+std::string scheme_name(VelocityScheme scheme) { return scheme == VelocityScheme::semi_implicit ? "semi_implicit" : "lagged"; }
+
+std::vector<AnalyticResult> run_analytic_case(const std::string& name, double dt_ratio, VelocityScheme scheme) {
   if (!(dt_ratio > 0.0 && dt_ratio <= 1.0)) {
     throw std::invalid_argument("analytic case '" + name + "': dt/dt_c must be in (0, 1], found " + format_number(dt_ratio));
   }
   for (const auto& [case_name, run] : cases()) {
     if (case_name != name) continue;
     const auto begin = std::chrono::steady_clock::now();
-    std::vector<AnalyticResult> out = run(dt_ratio);
+    std::vector<AnalyticResult> out = run(CaseRun{dt_ratio, scheme});
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     for (AnalyticResult& r : out) r.wall_s = wall;
     return out;
@@ -499,27 +546,29 @@ std::vector<AnalyticResult> run_analytic_case(const std::string& name, double dt
   throw std::invalid_argument("no analytic case '" + name + "' (the cases: " + known + ")");
 }
 
-std::vector<AnalyticResult> run_analytic_suite(const std::vector<double>& ratios) {
+std::vector<AnalyticResult> run_analytic_suite(const std::vector<double>& ratios, VelocityScheme scheme) {
   std::vector<AnalyticResult> out;
   for (const std::string& name : analytic_case_names()) {
     for (const double ratio : ratios) {
-      std::vector<AnalyticResult> some = run_analytic_case(name, ratio);
+      std::vector<AnalyticResult> some = run_analytic_case(name, ratio, scheme);
       out.insert(out.end(), some.begin(), some.end());
     }
   }
   return out;
 }
 
-std::vector<AnalyticResult> run_analytic_at(double dt_ratio) { return run_analytic_suite({dt_ratio}); }
+std::vector<AnalyticResult> run_analytic_at(double dt_ratio, VelocityScheme scheme) {
+  return run_analytic_suite({dt_ratio}, scheme);
+}
 
 std::vector<ObservedOrder> observed_orders(const std::vector<AnalyticResult>& results) {
   std::vector<ObservedOrder> out;
   std::vector<std::vector<double>> xs, ys;
   for (const AnalyticResult& r : results) {
     std::size_t k = 0;
-    while (k < out.size() && out[k].quantity != r.quantity) ++k;
+    while (k < out.size() && !(out[k].quantity == r.quantity && out[k].scheme == r.scheme)) ++k;
     if (k == out.size()) {
-      out.push_back({r.quantity, r.expected_order, kNaN, 0, 0, r.order_note});
+      out.push_back({r.scheme, r.quantity, r.expected_order, kNaN, 0, 0, r.order_note});
       xs.emplace_back();
       ys.emplace_back();
     }

@@ -1,13 +1,17 @@
 // The analytic part of `debrisbox verify`: tiny scenes whose outcome has a closed form, each run at a given
-// Δt/Δt_c (Δt_c the scene's own critical step, sim/model_terms.h step_limit), measured, and compared.
+// Δt/Δt_c under a given velocity scheme (scene/scene.h, VelocityScheme), measured, and compared. Δt_c is the
+// scene's critical step (sim/model_terms.h step_limit), 2 sqrt(m/kn)(sqrt(1 + ζ²) - ζ), the same for both
+// schemes: they are compared at the same Δt, hence at the same cost.
 //
 // What the step should do to each quantity, and so which order of convergence to expect:
 //   - Leapfrog (central differences) is second order for forces that depend on positions only.
-//   - The normal and tangential dashpots, the Coulomb slip and the water drag use the velocity of the last
-//     half step, v(t - Δt/2), at time t. That lag is first order: to leading order it acts as a contact
+//   - The normal and tangential dashpots, the Coulomb slip and the water drag take the velocity at the step.
+//     Under the lagged scheme that is v(t - Δt/2), a first-order lag: to leading order it acts as a contact
 //     stiffer and more damped by the factor 1/(1 - ζ ω0 Δt) (m δ'' = -fn with fn = kn δ + η δ'(t - Δt/2)),
 //     so every quantity that a dashpot or the drag shapes (restitution, contact duration, the impulses of an
-//     impact, the drag decay) converges at first order.
+//     impact, the drag decay) converges at first order. The semi-implicit scheme takes each contact's own
+//     spring-dashpot at the mean velocity over the step (model/contact_law.h, semi_implicit_velocity), which is
+//     second order, and so are those quantities.
 //   - A phase in which every force is constant (a disk rolling or sliding down an incline, sliding on a floor,
 //     resting in a stack) is integrated exactly by the leapfrog at any Δt: its closed form is met to rounding,
 //     and no order of convergence exists to observe (expected_order 0).
@@ -22,10 +26,13 @@
 #include <string>
 #include <vector>
 
+#include "scene/scene.h"
+
 namespace debrisbox {
 
 // One measured quantity of one case at one Δt/Δt_c.
 struct AnalyticResult {
+  std::string scheme;       // "semi_implicit" or "lagged" (scheme_name)
   std::string case_name;    // e.g. "restitution e=0.5"
   std::string quantity;     // e.g. "contact duration e=0.5"; unique across the suite
   std::string closed_form;  // the formula the expected value comes from, as text
@@ -39,8 +46,12 @@ struct AnalyticResult {
   std::string order_note;   // what the errors do across kVerifyRatios when that is more than expected_order says
 };
 
-// The ratios of the issue: Δt/Δt_c = 0.01 .. 0.2 (0.2 is the largest step a scene may use).
-inline constexpr double kVerifyRatios[] = {0.01, 0.02, 0.05, 0.1, 0.2};
+// The ratios: Δt/Δt_c = 0.01 .. 0.2 (0.2 is the largest step a lagged scene may use), with the paper's own,
+// 0.053 (Δt = 2.5e-4 s on its lightest disk against the wall law of e = 0.05).
+inline constexpr double kVerifyRatios[] = {0.01, 0.02, 0.053, 0.1, 0.2};
+inline constexpr double kPaperRatio = 0.053;
+
+std::string scheme_name(VelocityScheme scheme);
 
 // Errors below this are rounding, not a Δt error: left out of the order fits. The coarsest single measurement
 // here is an overlap of ~7e-4 m taken from positions 1e4 m from the origin, whose double spacing is 1.8e-12 m:
@@ -53,18 +64,21 @@ std::vector<std::string> analytic_case_names();
 
 // Runs one case at Δt = dt_ratio Δt_c. std::invalid_argument for an unknown name or a ratio outside (0, 1]
 // (above 1 a single contact is unstable).
-std::vector<AnalyticResult> run_analytic_case(const std::string& name, double dt_ratio);
+std::vector<AnalyticResult> run_analytic_case(const std::string& name, double dt_ratio,
+                                              VelocityScheme scheme = VelocityScheme::semi_implicit);
 
 // Every case at every ratio: case by case, each at the ratios in the order given.
-std::vector<AnalyticResult> run_analytic_suite(const std::vector<double>& ratios);
+std::vector<AnalyticResult> run_analytic_suite(const std::vector<double>& ratios,
+                                               VelocityScheme scheme = VelocityScheme::semi_implicit);
 
 // Every case at one ratio (what `debrisbox check` prints for a scene's Δt/Δt_c). Its cost grows as
 // 1/dt_ratio: about 0.1 s of wall time at 0.01.
-std::vector<AnalyticResult> run_analytic_at(double dt_ratio);
+std::vector<AnalyticResult> run_analytic_at(double dt_ratio, VelocityScheme scheme = VelocityScheme::semi_implicit);
 
 // The observed order of one quantity: the least-squares slope of log(error) against log(Δt) over its
 // results whose error is finite and at least kRoundingLevel.
 struct ObservedOrder {
+  std::string scheme;
   std::string quantity;
   int expected_order = 0;
   double order = 0.0;        // NaN with fewer than two points used
@@ -73,7 +87,7 @@ struct ObservedOrder {
   std::string note;          // the quantity's order_note
 };
 
-// One per quantity, in the order the quantities first appear in `results`.
+// One per quantity and scheme, in the order they first appear in `results`.
 std::vector<ObservedOrder> observed_orders(const std::vector<AnalyticResult>& results);
 
 // The continuous-time reference of an oblique impact of a disk on a flat wall, for the sticking branch,

@@ -195,6 +195,7 @@ TEST(RunLoop, ALoopRestoredFromACheckpointEndsWhereTheWholeRunDoes) {
   DropRun resumed(dir, R"(, "output": {"checkpoints": [0.02]})", dir / "resumed");
   resumed.sim = make_simulation(resumed.plan.scene(), checkpoint_state(c, 2500), c.time_origin, c.steps);
   resumed.sim->restore_history(c.pairs, c.walls);
+  resumed.sim->restore_step_velocity(c.vx_step, c.vy_step, c.omega_step);
   resumed.make_loop(dir / "resumed");
   resumed.loop->restore(c, "t0.02.ckpt");
   const RunResult result = resumed.loop->run(false);

@@ -26,8 +26,8 @@ inline SceneStudyPlan study_plan() {
   p.name = "flow";
   p.dt = 1e-3;
   p.allowed_dt = 4e-3;
-  p.variants = {VariantSpec{"dt_x2", 2.0, 1.0, 2e-3, {}}, VariantSpec{"dt_x4", 4.0, 1.0, 4e-3, {}},
-                VariantSpec{"kn_x0.3", 1.0, 0.3, 1e-3 / std::sqrt(0.3), {}}};
+  p.variants = {VariantSpec{"dt_x2", 2.0, 1.0, 2e-3, {}, false}, VariantSpec{"dt_x4", 4.0, 1.0, 4e-3, {}, false},
+                VariantSpec{"kn_x0.3", 1.0, 0.3, 1e-3 / std::sqrt(0.3), {}, false}};
   return p;
 }
 

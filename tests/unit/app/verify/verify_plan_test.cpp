@@ -50,10 +50,12 @@ TEST(VerifyPlan, KnVariantsScaleEveryPairLawToo) {
                 "materials": ["a", "b"],
                 "pairs": [{"materials": ["b", "a"], "kn": 4e6, "ks": 1e6, "mu": 0.7, "restitution": 0.5}]},
     "time": {"dt": 2.5e-4, "end": 1}})", "v.json");
-  const std::vector<VariantSpec> v = study_variants(s, 9.4e-4, true);
-  ASSERT_EQ(v.back().name, "kn_x0.3");
-  ASSERT_EQ(v.back().sets.size(), 4u);
-  const std::string& set = v.back().sets.back();
+  const std::vector<VariantSpec> all = study_variants(s, 9.4e-4, true);
+  ASSERT_GE(all.size(), 2u);
+  const VariantSpec& kn = all[all.size() - 2];  // the last before the other scheme's
+  ASSERT_EQ(kn.name, "kn_x0.3");
+  ASSERT_EQ(kn.sets.size(), 4u);
+  const std::string& set = kn.sets.back();
   ASSERT_EQ(set.rfind("/contact/pairs=", 0), 0u) << set;
   const nlohmann::json pairs = nlohmann::json::parse(set.substr(std::string("/contact/pairs=").size()));
   ASSERT_EQ(pairs.size(), 1u);
@@ -63,7 +65,7 @@ TEST(VerifyPlan, KnVariantsScaleEveryPairLawToo) {
   EXPECT_DOUBLE_EQ(pairs[0]["restitution"].get<double>(), 0.5);
   // The variant loads: the scene with its --set values is a valid scene.
   std::vector<Override> overrides;
-  for (const std::string& o : v.back().sets) overrides.push_back(parse_override(o));
+  for (const std::string& o : kn.sets) overrides.push_back(parse_override(o));
   EXPECT_EQ(load_scene_text(s.canonical_json, "v.json", overrides).pairs[0].law.kn, 1.2e6);
 }
 
@@ -73,7 +75,7 @@ TEST(VerifyPlan, VariantsOfAScene) {
                 "particle_wall": {"kn": 9e6, "ks": 3e6, "mu": 0.1, "restitution": 0.05}},
     "time": {"dt": 2.5e-4, "end": 1}})", "v.json");
   const std::vector<VariantSpec> v = study_variants(s, 9.4e-4, false);
-  ASSERT_EQ(v.size(), 5u);
+  ASSERT_EQ(v.size(), 8u);
   EXPECT_EQ(v[0].name, "dt_x0.5");
   EXPECT_EQ(v[0].sets, (std::vector<std::string>{"/time/dt=0.000125"}));
   EXPECT_EQ(v[1].name, "dt_x2");
@@ -87,7 +89,24 @@ TEST(VerifyPlan, VariantsOfAScene) {
   EXPECT_EQ(v[3].sets[0].rfind("/contact/particle_particle={", 0), 0u);
   EXPECT_EQ(v[3].sets[1].rfind("/contact/particle_wall={", 0), 0u);
   EXPECT_EQ(v[4].name, "kn_x0.1");
-  EXPECT_EQ(study_variants(s, 9.4e-4, true).size(), 3u) << "quick: x0.5, x2, Kn x0.3";
+  // The other velocity scheme, at x1, x0.5 and x2 (allowed: 5e-4 <= 9.4e-4); not in the advice.
+  EXPECT_EQ(v[5].name, "lagged");
+  EXPECT_TRUE(v[5].other_scheme);
+  EXPECT_EQ(v[5].sets, (std::vector<std::string>{"/integration/scheme=\"lagged\""}));
+  EXPECT_EQ(v[5].dt, 2.5e-4);
+  EXPECT_EQ(v[6].name, "lagged_dt_x0.5");
+  EXPECT_EQ(v[6].sets, (std::vector<std::string>{"/integration/scheme=\"lagged\"", "/time/dt=0.000125"}));
+  EXPECT_EQ(v[7].name, "lagged_dt_x2");
+  EXPECT_EQ(v[7].dt, 5e-4);
+  for (int k = 0; k < 5; ++k) EXPECT_FALSE(v[k].other_scheme) << v[k].name;
+  // Each loads, under the scheme it names.
+  std::vector<Override> overrides;
+  for (const std::string& o : v[6].sets) overrides.push_back(parse_override(o));
+  const Scene lagged = load_scene_text(s.canonical_json, "v.json", overrides);
+  EXPECT_EQ(lagged.integration.scheme, VelocityScheme::lagged);
+  EXPECT_EQ(lagged.time.dt, 1.25e-4);
+  EXPECT_EQ(study_variants(s, 9.4e-4, true).size(), 4u) << "quick: x0.5, x2, Kn x0.3, lagged";
+  EXPECT_EQ(study_variants(s, 4e-4, false).back().name, "lagged_dt_x0.5") << "x2 above the allowed step";
   EXPECT_EQ(std::stod(exact_number(0.1 + 0.2)), 0.1 + 0.2);
 }
 

@@ -61,8 +61,8 @@ TEST(VerifyRuns, EveryGroupOfAStudyHasItsRecordsInPlanOrder) {
     "contact": {"particle_particle": {"kn": 1e6, "ks": 5e5, "mu": 0.5, "restitution": 0.5}},
     "time": {"dt": 1e-4, "end": 0.01}})");
   SceneStudyPlan plan = plan_scene_study((dir / "flow.json").string(), true);
-  ASSERT_EQ(plan.variants.size(), 3u) << "quick: dt x0.5, dt x2, Kn x0.3";
-  plan.variants.erase(plan.variants.begin());  // fewer runs: dt x2 and Kn x0.3
+  ASSERT_EQ(plan.variants.size(), 4u) << "quick: dt x0.5, dt x2, Kn x0.3, lagged";
+  plan.variants.erase(plan.variants.begin());  // fewer runs: dt x2, Kn x0.3 and the lagged scheme
   StudySettings st;
   st.dir = dir / "verify";
   st.cache_dir = (dir / "cache").string();
@@ -74,11 +74,12 @@ TEST(VerifyRuns, EveryGroupOfAStudyHasItsRecordsInPlanOrder) {
   EXPECT_EQ(runs.stop_signal, 0);
   ASSERT_EQ(runs.seeds.size(), 1u);
   ASSERT_EQ(runs.perturbations.size(), 1u);
-  ASSERT_EQ(runs.variants.size(), 2u);
+  ASSERT_EQ(runs.variants.size(), 3u);
   EXPECT_EQ(runs.seeds[0].folder, "flow/seeds/run-000");
   EXPECT_EQ(runs.perturbations[0].folder, "flow/perturbations/run-000");
   EXPECT_EQ(runs.variants[0].folder, "flow/dt/run-000");
   EXPECT_EQ(runs.variants[1].folder, "flow/kn_x0.3/run-000");
+  EXPECT_EQ(runs.variants[2].folder, "flow/lagged/run-000");  // its own sweep, not the dt one
   for (const auto* group : {&runs.seeds, &runs.perturbations, &runs.variants}) {
     for (const RunRecord& r : *group) {
       EXPECT_EQ(r.status, test_support::kSweepChildGuardStatus) << r.folder;

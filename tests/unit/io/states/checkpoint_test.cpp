@@ -89,9 +89,9 @@ Layout layout(const Checkpoint& c) {
     o += 8 + (k < 7 || k > 8 ? 8 * n : n);
   }
   l.pairs = o;
-  o += 8 + 16 * c.pairs.size();
+  o += 8 + 32 * c.pairs.size();  // i32 i, j, f64 shear, fn, fs
   l.walls = o;
-  o += 8 + 16 * c.walls.size();
+  o += 8 + 32 * c.walls.size();
   l.observers = o;
   o += 8;
   for (const ObserverState& s : c.observers) {
@@ -173,12 +173,21 @@ TEST(Checkpoint, RealCheckpointRoundTripsExactly) {
     EXPECT_EQ(d.pairs[k].i, c.pairs[k].i);
     EXPECT_EQ(d.pairs[k].j, c.pairs[k].j);
     EXPECT_EQ(d.pairs[k].shear, c.pairs[k].shear);
+    EXPECT_EQ(d.pairs[k].fn, c.pairs[k].fn);
+    EXPECT_EQ(d.pairs[k].fs, c.pairs[k].fs);
+    EXPECT_GT(c.pairs[k].fn, 0.0);  // the semi-implicit scheme's last forces are carried (the pair pushes)
   }
   ASSERT_EQ(d.walls.size(), c.walls.size());
   for (std::size_t k = 0; k < c.walls.size(); ++k) {
     EXPECT_EQ(d.walls[k].i, c.walls[k].i);
     EXPECT_EQ(d.walls[k].seg, c.walls[k].seg);
     EXPECT_EQ(d.walls[k].shear, c.walls[k].shear);
+    EXPECT_EQ(d.walls[k].fn, c.walls[k].fn);
+    EXPECT_EQ(d.walls[k].fs, c.walls[k].fs);
+  }
+  ASSERT_EQ(c.vx_step.size(), c.x.size());  // the semi-implicit scheme's velocities half a step on
+  for (auto [a, b] : {std::pair{&c.vx_step, &d.vx_step}, {&c.vy_step, &d.vy_step}, {&c.omega_step, &d.omega_step}}) {
+    expect_same_bits(*a, *b);
   }
   ASSERT_EQ(d.observers.size(), 2u);
   EXPECT_EQ(d.observers[0].name, "series");

@@ -43,7 +43,9 @@ TEST(AnalyticCases, ACaseReportsEachQuantityAgainstItsClosedForm) {
   EXPECT_EQ(results[1].quantity, "contact duration e=0.5");
   EXPECT_EQ(e.dt_ratio, 0.2);
   EXPECT_GT(e.dt, 0.0);
-  EXPECT_EQ(e.expected_order, 1) << "a dashpot shapes it";
+  EXPECT_EQ(e.expected_order, 2) << "a dashpot shapes it, at the semi-implicit scheme's order";
+  EXPECT_EQ(e.scheme, "semi_implicit");
+  EXPECT_EQ(run_analytic_case("restitution e=0.5", 0.2, VelocityScheme::lagged)[0].expected_order, 1);
   EXPECT_FALSE(e.closed_form.empty());
   // The clipped spring-dashpot's restitution (Fn = max(kn d + eta d', 0) leaves the contact before d = 0):
   // e = exp(-b phi) (b sin phi - cos phi), b = zeta / sqrt(1 - zeta^2), phi = pi - atan2(2 zeta sqrt(1 - zeta^2),

@@ -24,6 +24,7 @@ using test_support::read_text;
 
 AnalyticResult result(const std::string& quantity, int order, double ratio, double error) {
   AnalyticResult r;
+  r.scheme = "lagged";
   r.case_name = "impact";
   r.quantity = quantity;
   r.closed_form = "e = exp(-zeta pi / sqrt(1 - zeta^2)), zeta from the dashpot";
@@ -46,18 +47,18 @@ std::vector<AnalyticResult> results() {
 TEST(AnalyticReport, TheCsvHasARowPerResultWithQuotedTextAndNan) {
   const std::string csv = analytic_csv(results());
   EXPECT_EQ(csv.rfind("# debrisbox " + std::string(kVersion) + ", debrisbox verify: the analytic cases", 0), 0u);
-  EXPECT_CONTAINS(csv, "\ncase,quantity,closed_form,dt_ratio,dt_s,expected,measured,error,wall_time_s\n");
-  EXPECT_CONTAINS(csv, "\nimpact,restitution,\"e = exp(-zeta pi / sqrt(1 - zeta^2)), zeta from the dashpot\",0.01,1e-05,"
+  EXPECT_CONTAINS(csv, "\nscheme,case,quantity,closed_form,dt_ratio,dt_s,expected,measured,error,wall_time_s\n");
+  EXPECT_CONTAINS(csv, "\nlagged,impact,restitution,\"e = exp(-zeta pi / sqrt(1 - zeta^2)), zeta from the dashpot\",0.01,1e-05,"
                        "0.5,0.502,0.004,0.25\n");
   EXPECT_CONTAINS(csv, ",0.1,0.0001,0.5,nan,nan,0.25\n") << "drag at 0.1: no error";
 }
 
 TEST(AnalyticReport, TheOrderCsvSaysNanWhereNoOrderWasFitted) {
   const std::string csv = analytic_order_csv(observed_orders(results()));
-  EXPECT_CONTAINS(csv, "\nquantity,expected_order,observed_order,points_used,points_at_rounding_level,note\n");
-  EXPECT_CONTAINS(csv, "\nrestitution,1,1.0000,2,0,first order from the lagged dashpot\n");
-  EXPECT_CONTAINS(csv, "\nstack,0,nan,0,2,\n");
-  EXPECT_CONTAINS(csv, "\ndrag,1,nan,1,1,first order from the lagged dashpot\n");
+  EXPECT_CONTAINS(csv, "\nscheme,quantity,expected_order,observed_order,points_used,points_at_rounding_level,note\n");
+  EXPECT_CONTAINS(csv, "\nlagged,restitution,1,1.0000,2,0,first order from the lagged dashpot\n");
+  EXPECT_CONTAINS(csv, "\nlagged,stack,0,nan,0,2,\n");
+  EXPECT_CONTAINS(csv, "\nlagged,drag,1,nan,1,1,first order from the lagged dashpot\n");
 }
 
 TEST(AnalyticReport, ThePlotHasALinePerQuantityWithAnErrorAndBothReferenceSlopes) {
@@ -74,11 +75,11 @@ TEST(AnalyticReport, ThePlotHasALinePerQuantityWithAnErrorAndBothReferenceSlopes
 
 TEST(AnalyticReport, TheTablesNameEveryQuantity) {
   const std::string table = analytic_table(results());
-  EXPECT_EQ(table.rfind("quantity     dt/dt_c      expected      measured     error   wall s\n", 0), 0u) << table;
-  EXPECT_CONTAINS(table, "\nrestitution     0.01           0.5         0.502  4.00e-03    0.250\n");
+  EXPECT_EQ(table.rfind("scheme     quantity     dt/dt_c      expected      measured     error   wall s\n", 0), 0u) << table;
+  EXPECT_CONTAINS(table, "\nlagged     restitution     0.01           0.5         0.502  4.00e-03    0.250\n");
   const std::string orders = order_table(observed_orders(results()));
-  EXPECT_CONTAINS(orders, "\nrestitution         1      1.00  2 of 2\n    first order from the lagged dashpot\n");
-  EXPECT_CONTAINS(orders, "\nstack            none         -  0 of 2 (2 at rounding level)\n");
+  EXPECT_CONTAINS(orders, "\nlagged     restitution         1      1.00  2 of 2\n    first order from the lagged dashpot\n");
+  EXPECT_CONTAINS(orders, "\nlagged     stack            none         -  0 of 2 (2 at rounding level)\n");
 }
 
 TEST(AnalyticReport, TheFilesAreWrittenAndAMissingGnuplotCostsOnlyThePlot) {
