@@ -37,8 +37,11 @@ if(DEBRISBOX_WERROR)
   list(APPEND DEBRISBOX_WARNINGS -Werror)
 endif()
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  # GCC 12 reports false -Wrestrict positives inside std::string concatenation at -O2 (GCC bug 105329).
-  list(APPEND DEBRISBOX_WARNINGS -Wno-restrict)
+  # GCC 12 reports false -Wrestrict positives inside std::string concatenation at -O2 (GCC bug 105329), and,
+  # once <string> comes from a precompiled header (which loses its system-header status for these middle-end
+  # warnings), false -Wstringop-overflow and -Warray-bounds positives in the same inlined memcpy (bug 105651).
+  # Real out-of-bounds accesses are the sanitizer stage's to catch.
+  list(APPEND DEBRISBOX_WARNINGS -Wno-restrict -Wno-stringop-overflow -Wno-array-bounds)
 endif()
 if(DEBRISBOX_SANITIZE)
   # -O1 as AddressSanitizer recommends, and line tables only (-g1) for the stack traces: 2.6 times faster to
