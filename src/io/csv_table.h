@@ -1,7 +1,7 @@
 // The CSV files debrisbox writes, read back (plots, `debrisbox compare`): '#' provenance lines, one header
-// line naming the columns, then numeric rows. An empty cell is NaN (io/table_writer.h writes every NaN so;
-// head_radii.csv leaves one column short when fewer particles are mobile at one of the two times), and so is a
-// cell missing at the end of a row.
+// line naming the columns, then numeric rows. "nan" is NaN (io/table_writer.h writes every NaN so), and so are an
+// empty cell (a cell with nothing in it on purpose) and a cell missing at the end of a row (head_radii.csv leaves
+// one column short when fewer particles are mobile at one of the two times).
 // Every error names the file, and the line when it is about one.
 #pragma once
 

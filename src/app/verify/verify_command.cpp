@@ -68,8 +68,9 @@ std::vector<std::string> comments(const VerifySetup& s, const char* table) {
               std::to_string(s.settings.perturbations) + " perturbations of the reference assembly by " +
               format_double(s.settings.displacement, "%.3g") + " m, and variants of the scene asked for only",
           "criterion: " + criterion_text(),
-          "spreads are sample standard deviations (n - 1); errors |value - reference| / spread; empty cells: not "
-          "computed (a run that did not finish, fewer than two values)"};
+          "spreads are sample standard deviations (n - 1); errors |value - reference| / spread; nan: not "
+          "computed (a run that did not finish, fewer than two values); empty: nothing to compute (a variant this scene "
+          "did not run, the verdict of the perturbations' median, which is no run)"};
 }
 
 VerifyResult result_of(const VerifySetup& s, const std::vector<SceneStudy>& studies) {

@@ -11,7 +11,7 @@
 //   scene, variant, dt_s, dt_factor, kn_factor, exit_status, cpu_time_s, speedup, largest_error_seed,
 //   largest_error_seed_quantity, largest_error_perturbation, largest_error_perturbation_quantity,
 //   chaos_excess, chaos_bound, energy_residual, max_overlap_ratio, within, strictly_within, message.
-// Numbers are %.9g, a NaN an empty cell, an infinity "inf" (io/table_writer.h).
+// Numbers are %.9g, a NaN "nan", an infinity "inf" (io/table_writer.h).
 #pragma once
 
 #include <string>

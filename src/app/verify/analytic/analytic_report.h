@@ -19,7 +19,7 @@ namespace debrisbox {
 // The contents of analytic.csv: '#' lines (program version, what the columns mean), the header
 //   case,quantity,closed_form,dt_ratio,dt_s,expected,measured,error,wall_time_s
 // and one row per result, written by io/table_writer.h: a text cell holding a comma or a quote double-quoted
-// (RFC 4180), a number that is NaN an empty cell.
+// (RFC 4180), a NaN "nan".
 std::string analytic_csv(const std::vector<AnalyticResult>& results);
 
 // The contents of analytic_order.csv: '#' lines, the header
