@@ -39,14 +39,21 @@ endif()
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   # GCC 12 reports false -Wrestrict positives inside std::string concatenation at -O2 (GCC bug 105329), and,
   # once <string> comes from a precompiled header (which loses its system-header status for these middle-end
-  # warnings), false -Wstringop-overflow and -Warray-bounds positives in the same inlined memcpy (bug 105651).
+  # warnings), false -Wstringop-overflow, -Wstringop-overread and -Warray-bounds positives in the same inlined
+  # memcpy (bug 105651).
   # Real out-of-bounds accesses are the sanitizer stage's to catch.
-  list(APPEND DEBRISBOX_WARNINGS -Wno-restrict -Wno-stringop-overflow -Wno-array-bounds)
+  list(APPEND DEBRISBOX_WARNINGS -Wno-restrict -Wno-stringop-overflow -Wno-stringop-overread -Wno-array-bounds)
 endif()
+# DEBRISBOX_CODE_FLAGS: the program's own code (the libraries and the executable); the tests take the warnings only.
+set(DEBRISBOX_CODE_FLAGS ${DEBRISBOX_WARNINGS})
 if(DEBRISBOX_SANITIZE)
-  # -O1 as AddressSanitizer recommends, and line tables only (-g1) for the stack traces: 2.6 times faster to
-  # compile than -O2 -g (measured on the largest files), which is most of CI's sanitizer stage.
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -O1 -g1)
+  # The program's code is instrumented, the tests' own is not: they call and run what is (every library, the
+  # executable the CLI tests start), and instrumenting gtest's and the assertions' code as well tripled the
+  # compile time of CI's sanitizer stage for nothing the sanitizers are there to find. -O1 as AddressSanitizer
+  # recommends, and line tables only (-g1) for the stack traces: 2.6 times faster to compile than -O2 -g
+  # (measured on the largest files).
+  list(APPEND DEBRISBOX_CODE_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer
+       -fno-sanitize-recover=undefined -O1 -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -74,30 +81,30 @@ endfunction()
 debrisbox_sources(DEBRISBOX_BASE_SOURCES src/common src/io src/process)
 add_library(debrisbox_base STATIC ${DEBRISBOX_BASE_SOURCES})
 target_include_directories(debrisbox_base PUBLIC src ${CMAKE_BINARY_DIR}/generated)
-target_compile_options(debrisbox_base PRIVATE ${DEBRISBOX_WARNINGS})
+target_compile_options(debrisbox_base PRIVATE ${DEBRISBOX_CODE_FLAGS})
 target_link_libraries(debrisbox_base PRIVATE Eigen3::Eigen)
 
 debrisbox_sources(DEBRISBOX_RENDER_SOURCES render)
 add_library(debrisbox_render STATIC ${DEBRISBOX_RENDER_SOURCES})
 # The source root, for "render/frame_worker.h".
 target_include_directories(debrisbox_render PUBLIC ${CMAKE_SOURCE_DIR})
-target_compile_options(debrisbox_render PRIVATE ${DEBRISBOX_WARNINGS})
+target_compile_options(debrisbox_render PRIVATE ${DEBRISBOX_CODE_FLAGS})
 target_link_libraries(debrisbox_render PUBLIC debrisbox_base PkgConfig::OSMESA PNG::PNG Freetype::Freetype
                       Threads::Threads)
 
 debrisbox_sources(DEBRISBOX_PLOTS_SOURCES src/plots)
 add_library(debrisbox_plots STATIC ${DEBRISBOX_PLOTS_SOURCES})
-target_compile_options(debrisbox_plots PRIVATE ${DEBRISBOX_WARNINGS})
+target_compile_options(debrisbox_plots PRIVATE ${DEBRISBOX_CODE_FLAGS})
 target_link_libraries(debrisbox_plots PUBLIC debrisbox_base nlohmann_json::nlohmann_json Threads::Threads)
 
 debrisbox_sources(DEBRISBOX_CORE_SOURCES src/scene src/model src/world src/sim src/analysis src/observers src/interop)
 add_library(debrisbox_core STATIC ${DEBRISBOX_CORE_SOURCES})
-target_compile_options(debrisbox_core PRIVATE ${DEBRISBOX_WARNINGS})
+target_compile_options(debrisbox_core PRIVATE ${DEBRISBOX_CODE_FLAGS})
 target_link_libraries(debrisbox_core PUBLIC debrisbox_base box2d::box2d nlohmann_json::nlohmann_json)
 
 debrisbox_sources(DEBRISBOX_APP_SOURCES src/app)
 add_library(debrisbox_app STATIC ${DEBRISBOX_APP_SOURCES})
-target_compile_options(debrisbox_app PRIVATE ${DEBRISBOX_WARNINGS})
+target_compile_options(debrisbox_app PRIVATE ${DEBRISBOX_CODE_FLAGS})
 target_link_libraries(debrisbox_app PUBLIC debrisbox_core debrisbox_render debrisbox_plots CLI11::CLI11)
 
 # Precompiled headers: the heavy headers most files include (nlohmann-json above all), parsed once per target
@@ -108,7 +115,7 @@ foreach(library debrisbox_core debrisbox_plots debrisbox_app)
 endforeach()
 
 add_executable(debrisbox src/main.cpp)
-target_compile_options(debrisbox PRIVATE ${DEBRISBOX_WARNINGS})
+target_compile_options(debrisbox PRIVATE ${DEBRISBOX_CODE_FLAGS})
 target_link_libraries(debrisbox PRIVATE debrisbox_app CLI11::CLI11)
 
 if(DEBRISBOX_TESTS STREQUAL "AUTO")
@@ -154,9 +161,7 @@ if(DEBRISBOX_BUILD_TESTS)
       target_precompile_headers(${family}_tests PRIVATE <gtest/gtest.h> ${DEBRISBOX_PCH})
       # The tests' own code at -O1 (the code they test keeps its build type's flags): most of a test file's
       # compile time is optimising what gtest and nlohmann-json instantiate, which no test needs fast.
-      if(NOT DEBRISBOX_SANITIZE)
-        target_compile_options(${family}_tests PRIVATE -O1)
-      endif()
+      target_compile_options(${family}_tests PRIVATE -O1 $<$<BOOL:${DEBRISBOX_SANITIZE}>:-g1>)
       target_compile_definitions(${family}_tests PRIVATE
         DEBRISBOX_EXE="$<TARGET_FILE:debrisbox>"
         DEBRISBOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
