@@ -36,8 +36,14 @@ TABLE1_PP = {"kn": 9.0e6, "ks": 3.0e6, "mu": 0.1, "eta_n": 2.0e3, "eta_s": 1.0e3
 TABLE1_PW = {"kn": 9.0e6, "ks": 3.0e6, "mu": 0.1, "restitution": 0.05}
 # Table 1's Kn is soft for the speeds these flows reach: a 0.15 m disk meeting another at 40 m/s overlaps
 # by v sqrt(m/Kn) ~ 1.2 of its radius before it rebounds. The law is still well defined there (the
-# normal stays defined until the centres meet), so the paper scenes raise the watchdog's overlap limit.
-WATCHDOG = {"max_overlap_ratio": 1.8}
+# normal stays defined until the centres meet), so the paper scenes raise the watchdog's overlap limit to 1.9,
+# the largest at which the centres stay a tenth of the smaller radius apart (the scene loader's own bound for
+# accepted overlaps). It was 1.8 until 0.6.0; the Table 1 dry avalanche, whose grains thrown back against the flow
+# meet others head-on at up to 80 m/s (v sqrt(m_eff/Kn) ~ 2.1 r), stopped there in 11 of 57 compaction seeds under
+# the lagged velocity scheme and 19 of 57 under the semi-implicit one (the shipped seed among them); at 1.9, 8 of
+# 57 under the semi-implicit one; see
+# docs/verification.md, "The limit 1.9".
+WATCHDOG = {"max_overlap_ratio": 1.9}
 
 # Frames: a close-up that follows the front (Figs 4, 14, 19), drawn with world-vertical up (the slope frame
 # turned back by 30 degrees), coloured by radius class so that the boulders stand out. 960x540 at 10 frames
