@@ -69,6 +69,7 @@ void declare_bench(CLI::App& command, CommandLineValues& v) {
   command.add_flag("--vs-lammps", o.vs_lammps,
                    "time the same exported scenes in debrisbox and LAMMPS (lmp, mpirun on PATH), interleaved");
   command.add_option("--repetitions", o.repetitions, "with --vs-lammps: runs of each program per case (median)");
+  command.add_option("--scheme", o.scheme, "velocity scheme of the measured cases: semi_implicit (default) or lagged");
 }
 
 int run_bench(CommandLineValues& v) { return bench_command(v.bench); }

@@ -39,6 +39,7 @@ struct ContactState {
 struct ContactForce {
   double fn = 0.0;      // repulsive normal force, N (>= 0)
   double fs = 0.0;      // tangential force on j along t, N
+  bool slipped = false;  // the Coulomb cap set fs
 };
 
 // Damping ratio for a restitution coefficient e of the linear spring-dashpot:
@@ -155,6 +156,7 @@ inline ContactForce spring_dashpot_coulomb(const ContactLaw& law, ContactState& 
   const double limit = law.mu * f.fn;
   if (std::abs(trial) > limit) {
     f.fs = std::copysign(limit, trial);
+    f.slipped = true;
     c.shear = law.ks > 0.0 ? -f.fs / law.ks : 0.0;
     sink.slipped(before, c.shear, f.fs, v.vs_slipping);
   } else {

@@ -199,7 +199,7 @@ inline SlotForce slot_force(const ContactLaw& law, ContactState& c, double overl
       cv.vs = v.vs = semi_implicit_velocity(v.vs, c.fs, -law.ks * (c.shear + cv.shear_step), c.eta_s, inv.t, h);
       cv.vn_clipped = cv.vn_clipped - h * inv.n * c.fn;  // half a step on without its own force
     }
-    const double f_last = c.fn;
+    const double f_last = c.fn, fs_last = c.fs;
     const ContactForce f = spring_dashpot_coulomb(law, c, overlap, cv, d);
     out.fn = out.contact_fn = f.fn;
     out.fs = f.fs;
@@ -207,6 +207,17 @@ inline SlotForce slot_force(const ContactLaw& law, ContactState& c, double overl
       if (f.fn == 0.0 && f_last > 0.0) out.fn = contact_end_force(f_last, law.kn * overlap - c.eta_n * cv.vn, dt);
       c.eta_n = eta_n;
       c.eta_s = eta_s;
+      // The drag below takes the velocity at the step of the branch the law took, not the spring-dashpot's where
+      // the contact slipped or was clipped: the slip's (friction about as at the last step), or none of its own
+      // force. (At the stick's velocity a slipping contact's drag is first order off, and the ledger with it.)
+      if constexpr (kWater) {
+        if (f.fn == 0.0) {
+          v.vn = cv.vn_clipped;
+          v.vs = cv.vs_slipping - 0.5 * dt * inv.t * fs_last;
+        } else if (f.slipped) {
+          v.vs = cv.vs_slipping;
+        }
+      }
     }
     c.fn = f.fn;  // for the semi-implicit scheme's next step (its first step is a lagged one)
     c.fs = f.fs;
@@ -572,6 +583,9 @@ void Simulation::integrate() {
   const double* im = state_.inv_mass.data();
   const double* ii = state_.inv_inertia.data();
   const std::uint8_t* alive = state_.alive.data();
+  [[maybe_unused]] double* ux = step_vx_.data();  // at the step (kSemiImplicit)
+  [[maybe_unused]] double* uy = step_vy_.data();
+  [[maybe_unused]] double* uw = step_omega_.data();
   [[maybe_unused]] double sum_v2 = 0.0, sum_w2 = 0.0;  // of twice the mid-step velocities, squared
   for (std::size_t i = 0; i < n; ++i) {
     if (im[i] == 0.0 || !alive[i]) continue;  // fixed or removed
@@ -592,9 +606,9 @@ void Simulation::integrate() {
       w[i] += dt * alpha;
     }
     if constexpr (kSemiImplicit) {
-      step_vx_[i] = vx[i] + 0.5 * (vx[i] - vx0);
-      step_vy_[i] = vy[i] + 0.5 * (vy[i] - vy0);
-      step_omega_[i] = w[i] + 0.5 * (w[i] - w0);
+      ux[i] = vx[i] + 0.5 * (vx[i] - vx0);
+      uy[i] = vy[i] + 0.5 * (vy[i] - vy0);
+      uw[i] = w[i] + 0.5 * (w[i] - w0);
     }
     x[i] += dt * vx[i];
     y[i] += dt * vy[i];

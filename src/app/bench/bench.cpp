@@ -62,7 +62,11 @@ BenchResult measure(const std::string& name, Simulation& sim, double min_seconds
 
 Simulation collapse(const BenchSetup& b, bool water) {
   const BoxScene wet{static_cast<int>(b.settled.size()), b.width, b.height, 12.0 * b.width, true};
-  Scene scene = water ? load_scene_text(box_scene_json(wet), "bench.json") : b.scene;
+  Scene scene = b.scene;
+  if (water) {
+    scene = load_scene_text(box_scene_json(wet), "bench.json");
+    scene.integration = b.scene.integration;
+  }
   ModelTerms terms = ModelTerms::from_scene(scene);
   const double theta = 30.0 * M_PI / 180.0;
   terms.gravity = {9.81 * std::sin(theta), -9.81 * std::cos(theta)};
@@ -71,7 +75,7 @@ Simulation collapse(const BenchSetup& b, bool water) {
 }
 
 // --csv FILE: a provenance line, then a row per case measured.
-std::string bench_csv(const std::vector<BenchResult>& results) {
+std::string bench_csv(const std::vector<BenchResult>& results, const std::string& scheme) {
   TableText csv(
       TableWriter({text_column("case"), integer_column("n"), number_column("particle_steps_per_s", "1/s", "%.6g"),
                    number_column("contacts_per_particle", "1", "%.4g"),
@@ -79,7 +83,7 @@ std::string bench_csv(const std::vector<BenchResult>& results) {
   for (const BenchResult& r : results) {
     csv.add({r.name, r.n, r.particle_steps_per_s, r.contacts_per_particle, r.proxy_moves_per_particle_step, r.steps});
   }
-  return csv_comments({std::string("debrisbox ") + kVersion + " bench"}) + csv.text();
+  return csv_comments({std::string("debrisbox ") + kVersion + " bench, " + scheme + " velocity scheme"}) + csv.text();
 }
 
 VsLammpsOptions vs_lammps_options(const BenchOptions& o) {
@@ -107,12 +111,20 @@ int bench_command(const BenchOptions& given) {
       return 2;
     }
   }
+  VelocityScheme scheme = VelocityScheme::semi_implicit;
+  if (options.scheme == "lagged") {
+    scheme = VelocityScheme::lagged;
+  } else if (options.scheme != "semi_implicit") {
+    std::fprintf(stderr, "error: --scheme: expected semi_implicit or lagged, found \"%s\"\n", options.scheme.c_str());
+    return 2;
+  }
   if (wants("frames")) {
     std::printf("debrisbox %s bench, ", kVersion);
     bench_frames(options.min_seconds);
     if (!wants("pile") && !wants("collapse")) return 0;
   }
-  std::printf("debrisbox %s bench: one core, Table 1 law, log-normal disks (median r 0.3 m)\n", kVersion);
+  std::printf("debrisbox %s bench: one core, Table 1 law, %s velocity scheme, log-normal disks (median r 0.3 m)\n",
+              kVersion, options.scheme.c_str());
   std::printf("(contacts/N: touching contacts per particle; the coordination number is twice that)\n");
   std::printf("%-16s %8s %14s %12s %14s %8s\n", "case", "N", "M p-steps/s", "contacts/N", "moves/p-step", "steps");
   std::vector<BenchResult> results;
@@ -123,7 +135,8 @@ int bench_command(const BenchOptions& given) {
     results.push_back(r);
   };
   for (int n : options.sizes) {
-    const BenchSetup b = settle_box(n);
+    BenchSetup b = settle_box(n);
+    b.scene.integration.scheme = scheme;  // the settling before is not measured
     if (wants("pile")) {
       const auto sim = make_simulation(b.scene, b.settled);
       report(measure("pile", *sim, options.min_seconds, options.steps, 200));
@@ -136,7 +149,7 @@ int bench_command(const BenchOptions& given) {
       report(measure("collapse+water", wet, options.min_seconds, options.steps, 2000));
     }
   }
-  if (!options.csv.empty()) write_file_atomically(options.csv, bench_csv(results));
+  if (!options.csv.empty()) write_file_atomically(options.csv, bench_csv(results, options.scheme));
   return 0;
 }
 

@@ -15,6 +15,7 @@ struct BenchOptions {
   std::string csv;
   bool vs_lammps = false;    // the same scenes in debrisbox and LAMMPS (app/bench/bench_lammps.h)
   int repetitions = 3;       // with vs_lammps: interleaved runs of each program per case
+  std::string scheme = "semi_implicit";  // the velocity scheme (scene/scene.h, VelocityScheme): or "lagged"
 };
 
 int bench_command(const BenchOptions& options);

@@ -1,5 +1,6 @@
 // `debrisbox bench` (src/app/bench/bench.h) on a pile of 20 disks for 100 steps: the table's row and the CSV
-// (throughput is measured, never asserted; the counts are), an unknown case refused with exit 2, and --vs-lammps
+// (throughput is measured, never asserted; the counts are), the velocity scheme named, an unknown case or scheme
+// refused with exit 2, and --vs-lammps
 // handed to bench_lammps (its refusal here).
 #include "app/bench/bench.h"
 
@@ -32,12 +33,33 @@ TEST(Bench, APileIsTimedForTheStepsAskedAndWrittenToTheCsv) {
   EXPECT_CONTAINS(out, "\npile                   20 ");
   EXPECT_CONTAINS(out, "     100\n") << "the steps asked for";
   const std::string csv = test_support::read_text(o.csv);
-  EXPECT_EQ(csv.rfind("# debrisbox " + std::string(kVersion) + " bench\ncase,n,particle_steps_per_s,contacts_per_particle,"
+  EXPECT_EQ(csv.rfind("# debrisbox " + std::string(kVersion) + " bench, semi_implicit velocity scheme\ncase,n,particle_steps_per_s,contacts_per_particle,"
                       "proxy_moves_per_particle_step,steps\npile,20,",
                       0),
             0u)
       << csv;
   EXPECT_EQ(csv.substr(csv.size() - 5), ",100\n") << "one row, its steps last";
+}
+
+TEST(Bench, TheLaggedSchemeIsMeasuredWhenAskedAndNamedInTheHeader) {
+  BenchOptions o;
+  o.sizes = {20};
+  o.cases = {"pile"};
+  o.steps = 50;
+  o.scheme = "lagged";
+  int status = -1;
+  const std::string out = stdout_of(status, [&] { return bench_command(o); });
+  EXPECT_EQ(status, 0);
+  EXPECT_CONTAINS(out, "Table 1 law, lagged velocity scheme") << out;
+}
+
+TEST(Bench, AnUnknownSchemeIsRefused) {
+  BenchOptions o;
+  o.scheme = "verlet";
+  int status = -1;
+  EXPECT_EQ(stderr_of(status, [&] { return bench_command(o); }),
+            "error: --scheme: expected semi_implicit or lagged, found \"verlet\"\n");
+  EXPECT_EQ(status, 2);
 }
 
 TEST(Bench, AnUnknownCaseIsRefused) {
