@@ -40,18 +40,18 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   # GCC 12 reports false -Wrestrict positives inside std::string concatenation at -O2 (GCC bug 105329), and,
   # once <string> comes from a precompiled header (which loses its system-header status for these middle-end
   # warnings), false -Wstringop-overflow, -Wstringop-overread and -Warray-bounds positives in the same inlined
-  # memcpy (bug 105651).
-  # Real out-of-bounds accesses are the sanitizer stage's to catch.
+  # memcpy (bug 105651). Real out-of-bounds accesses are the sanitizer stage's to catch.
   list(APPEND DEBRISBOX_WARNINGS -Wno-restrict -Wno-stringop-overflow -Wno-stringop-overread -Wno-array-bounds)
 endif()
 # DEBRISBOX_CODE_FLAGS: the program's own code (the libraries and the executable); the tests take the warnings only.
 set(DEBRISBOX_CODE_FLAGS ${DEBRISBOX_WARNINGS})
 if(DEBRISBOX_SANITIZE)
-  # The program's code is instrumented, the tests' own is not: they call and run what is (every library, the
-  # executable the CLI tests start), and instrumenting gtest's and the assertions' code as well tripled the
-  # compile time of CI's sanitizer stage for nothing the sanitizers are there to find. -O1 as AddressSanitizer
-  # recommends, and line tables only (-g1) for the stack traces: 2.6 times faster to compile than -O2 -g
-  # (measured on the largest files).
+  # The program's code is instrumented, the tests' own is not: instrumenting gtest's and the assertions' code too
+  # made CI's sanitizer build 14 minutes instead of 8.5, for nothing the sanitizers are there to find. What the CLI
+  # tests run (the executable, which links no test code) is instrumented throughout; a unit test calls the
+  # instrumented libraries, though an inline function of a header that the test file instantiates too may be
+  # linked from the test's uninstrumented copy. -O1 as AddressSanitizer recommends, and line tables only (-g1) for
+  # the stack traces: 2.6 times faster to compile than -O2 -g (measured on the largest files).
   list(APPEND DEBRISBOX_CODE_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer
        -fno-sanitize-recover=undefined -O1 -g1)
   add_link_options(-fsanitize=address,undefined)
