@@ -29,9 +29,23 @@ struct WallSegment {
 // Splits every polyline edge into equal elements no longer than the wall's element_length.
 std::vector<WallSegment> build_wall_segments(const std::vector<Wall>& walls);
 
-// Closest point of a segment to (px, py), with the vertex rule applied: a contact at a vertex shared
-// by two segments belongs to exactly one of them (the one ending there, unless the next segment sees
-// the point in its interior). Returns false when this segment must ignore the point.
+// Whether the joint from element a to element b (a.next is b) turns towards the side of element `ref` (a or b)
+// that the point (px, py) is on: a valley as the point sees it. Elements of one straight edge turn by rounding
+// only, and count as straight.
+inline bool valley_towards(const WallSegment& a, const WallSegment& b, const WallSegment& ref, double px, double py) {
+  constexpr double kStraight = 1e-9;  // |sin| of the turn
+  const double turn = a.ux * b.uy - a.uy * b.ux;
+  if (std::abs(turn) <= kStraight) return false;
+  const double side = ref.ux * (py - ref.ay) - ref.uy * (px - ref.ax);
+  return turn * side > 0.0;
+}
+
+// Closest point of a segment to (px, py), with the vertex rule applied. Over a straight joint or a bump, a
+// contact at the vertex two elements share belongs to exactly one of them: the one ending there, unless the next
+// element sees the point in its interior. In a valley each element keeps its own end: a disk there touches both
+// flanks, and the flank it moves away from lets go as the disk leaves its end, not while it still overlaps it
+// (the old rule dropped that spring in one step, its energy with it: 10^-4 of the work on the paper's bumpy bed,
+// docs/verification.md). Returns false when this segment must ignore the point.
 struct SegmentPoint {
   double cx, cy;  // closest point on the segment
 };
@@ -40,12 +54,18 @@ inline bool closest_point_owned(const WallSegment& s, const std::vector<WallSegm
   const double rx = px - s.ax, ry = py - s.ay;
   double proj = rx * s.ux + ry * s.uy;
   if (proj <= 0.0) {
-    if (s.prev >= 0) return false;  // the previous segment owns its end vertex
+    if (s.prev >= 0) {
+      // The previous element owns the vertex for points past its end; over its interior, a valley's is ours too.
+      const WallSegment& p = all[static_cast<std::size_t>(s.prev)];
+      const bool past_its_end = (px - p.ax) * p.ux + (py - p.ay) * p.uy >= p.length;
+      if (past_its_end || !valley_towards(p, s, p, px, py)) return false;
+    }
     proj = 0.0;
   } else if (proj >= s.length) {
     if (s.next >= 0) {
       const WallSegment& n = all[static_cast<std::size_t>(s.next)];
-      if ((px - n.ax) * n.ux + (py - n.ay) * n.uy > 0.0) return false;  // interior of next is closer
+      const bool over_next = (px - n.ax) * n.ux + (py - n.ay) * n.uy > 0.0;
+      if (over_next && !valley_towards(s, n, n, px, py)) return false;  // interior of next is closer
     }
     proj = s.length;
   }

@@ -187,6 +187,41 @@ TEST(WallSegments, ABumpIsOneContactAndAValleyTwo) {
   EXPECT_NEAR(cps[0].cy, 0.0, 1e-12);
 }
 
+TEST(WallSegments, AValleysFlankLetsGoOfADiskAsItLeavesTheFlanksEnd) {
+  // A flat element, then a ramp rising at 20.6 degrees from the valley's vertex (0, 0); a disk of radius 0.3
+  // slides up the ramp 0.25 above it, from over the flat to well up the ramp. The flat's overlap must fall
+  // continuously to nothing (each flank keeps its own end in a valley); the old rule cut it by 0.033 m in one
+  // place, where the centre passed the vertex's normal. Over the ramp its contact is there throughout.
+  const auto segs = build_wall_segments({polyline({{-2, 0}, {0, 0}, {2, 0.75}}, 3.0)});
+  ASSERT_EQ(segs.size(), 2u);
+  const WallSegment& ramp = segs[1];
+  const double r = 0.3, above = 0.25;
+  const auto overlap_of = [&](std::size_t k, Vec2d p) {
+    SegmentPoint cp;
+    if (!closest_point_owned(segs[k], segs, p.x, p.y, cp)) return 0.0;
+    return std::max(0.0, r - std::hypot(cp.cx - p.x, cp.cy - p.y));
+  };
+  double last = -1.0, largest_step = 0.0;
+  for (double t = -0.3; t <= 0.6; t += 0.001) {
+    const Vec2d p{ramp.ax + t * ramp.ux - above * ramp.uy, ramp.ay + t * ramp.uy + above * ramp.ux};
+    const double flat = overlap_of(0, p);
+    if (last >= 0.0) largest_step = std::max(largest_step, std::abs(flat - last));
+    last = flat;
+    if (t >= 0.0) {
+      EXPECT_NEAR(overlap_of(1, p), r - above, 1e-12) << t;  // over the ramp: its own face
+    }
+  }
+  EXPECT_LT(largest_step, 0.002);  // a 1 mm move changes a distance by at most 1 mm
+  EXPECT_EQ(last, 0.0) << "let go by the end";
+}
+
+TEST(WallSegments, AValleySeenFromItsSolidSideIsStillABump) {
+  // The same joint from below (behind the flat and the ramp): one owner at the vertex, as before.
+  const auto segs = build_wall_segments({polyline({{-2, 0}, {0, 0}, {2, 0.75}}, 3.0)});
+  EXPECT_EQ(contacts(segs, {0.05, -0.2}, 0.3), std::vector<int>{0});
+  EXPECT_EQ(contacts(segs, {-0.05, -0.2}, 0.3), std::vector<int>{0});
+}
+
 // Distance from p to the boundary of the rectangle [0, 4] x [0, 2].
 double box_distance(Vec2d p) {
   const double dx = std::max({0.0 - p.x, 0.0, p.x - 4.0}), dy = std::max({0.0 - p.y, 0.0, p.y - 2.0});
