@@ -64,14 +64,15 @@ std::string scene_file_name(const std::string& file) {
   return stem;
 }
 
-void check_override_targets(const std::vector<Override>& all, const std::vector<std::string>& chain_names) {
+void check_override_targets(const std::vector<Override>& all, const std::vector<std::string>& chain_names,
+                            const std::string& file) {
   for (const Override& o : all) {
     if (o.scene.empty()) continue;
     const auto count = std::count(chain_names.begin(), chain_names.end(), o.scene);
     if (count == 1) continue;
     const std::string what = count == 0 ? "the name of a scene of the chain (" + joined(chain_names) + ") before ':'"
                                         : "a name that only one scene of the chain (" + joined(chain_names) + ") has";
-    throw SceneError("", "--set", what, json_quote(o.scene) + " in " + json_quote(override_text(o)));
+    throw SceneError(file, "--set", what, json_quote(o.scene) + " in " + json_quote(override_text(o)));
   }
 }
 

@@ -28,9 +28,10 @@ std::vector<Override> overrides_for(const std::vector<Override>& all, const std:
 // file cannot be read or parsed: loading it then says why).
 std::string scene_file_name(const std::string& file);
 
-// SceneError unless every override with a scene prefix names exactly one of `chain_names` (the chain's scenes,
-// asked-for first), e.g. "--set: expected the name of a scene of the chain (deposition, debris_flow,
-// compaction) before ':', found \"compction\"".
-void check_override_targets(const std::vector<Override>& all, const std::vector<std::string>& chain_names);
+// SceneError of `file` (the scene asked for) unless every override with a scene prefix names exactly one of
+// `chain_names` (the chain's scenes, asked-for first), e.g. "scenes/deposition.json: --set: expected the name of a
+// scene of the chain (deposition, debris_flow, compaction) before ':', found \"compction\"".
+void check_override_targets(const std::vector<Override>& all, const std::vector<std::string>& chain_names,
+                            const std::string& file);
 
 }  // namespace debrisbox

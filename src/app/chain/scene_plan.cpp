@@ -56,7 +56,7 @@ std::vector<Scene> load_chain(const std::string& file, const std::vector<Overrid
     }
     reversed.push_back(std::move(prereq));
   }
-  check_override_targets(overrides, names);
+  check_override_targets(overrides, names, file);
   return {reversed.rbegin(), reversed.rend()};
 }
 

@@ -145,7 +145,7 @@ SweepSetup prepare_sweep(const SweepOptions& o) {
   const std::vector<Scene> chain = preflight_chain(o.scene_file, s.parameters, as_files);
   std::vector<Override> targets;
   for (const SweepParameter& p : s.parameters) targets.push_back(p.at(0));
-  check_override_targets(targets, chain_names(chain));
+  check_override_targets(targets, chain_names(chain), o.scene_file);
   check_counts(o, chain.front());
   s.scene_name = chain.back().name;
   s.dir = o.output_dir.empty() ? fs::path("out") / (s.scene_name + "-sweep") : fs::path(o.output_dir);

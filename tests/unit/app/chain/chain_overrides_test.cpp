@@ -88,6 +88,7 @@ TEST(ChainOverrides, AnUnknownNameIsRefusedListingTheChain) {
     load_chain((dir / "top.json").string(), {parse_chain_override("compaction:/time/end=2")});
     ADD_FAILURE() << "accepted";
   } catch (const SceneError& e) {
+    EXPECT_EQ(e.file(), (dir / "top.json").string()) << "the scene asked for";
     EXPECT_EQ(e.json_path(), "--set");
     EXPECT_EQ(e.expected(), "the name of a scene of the chain (summit, middle, root) before ':'");
     EXPECT_NE(e.found().find("\"compaction\""), std::string::npos) << e.what();

@@ -63,7 +63,7 @@ TEST(SweepCommand, ABadSceneOrSetIsRefusedBeforeAnyRun) {
   EXPECT_EQ(status, kExitBadInput);
   const std::string err = refusal(options(dir, {"compaction:/time/dt=1e-4"}), status);
   EXPECT_EQ(status, kExitBadInput);
-  EXPECT_CONTAINS(err, "--set: expected the name of a scene of the chain (drop) before ':', found \"compaction\" in "
+  EXPECT_CONTAINS(err, (dir / "drop.json").string() + ": --set: expected the name of a scene of the chain (drop) before ':', found \"compaction\" in "
                        "\"compaction:/time/dt=1e-4\"");
   EXPECT_FALSE(fs::exists(dir / "sweep")) << "no folder for a refused sweep";
 }
