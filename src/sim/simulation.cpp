@@ -286,6 +286,30 @@ inline bool owned_gap(const WallSegment& s, const std::vector<WallSegment>& all,
   return true;
 }
 
+// Where a wall slot's disk meets its element: the distance d from the centre to the contact along n, the unit
+// normal from the particle towards the wall. Behind a solid-sided element's face the overlap exceeds the radius
+// (d = -depth) and n points into the solid: the disk is pushed back out.
+struct WallNormal {
+  double d, nx, ny;
+};
+inline WallNormal behind_face(const WallSegment& s, double depth) {
+  return {-depth, s.open * s.uy, -s.open * s.ux};
+}
+// In front of it: towards the closest point; with the centre exactly on the element, pushed to its right (a thin
+// wall), or out of the solid.
+inline WallNormal towards_gap(const WallSegment& s, const WallGap& g) {
+  const double d = std::sqrt(g.d2);
+  if (d > 0.0) return {d, g.dx / d, g.dy / d};
+  return {d, s.open == 0 ? -s.uy : s.open * s.uy, s.open == 0 ? s.ux : -s.open * s.ux};
+}
+
+// A disk's velocity (vx, vy, w) as its wall contact sees it, the wall playing partner j at rest: the relative
+// velocity of the contact point along n and t, the lever li from the centre.
+inline void wall_slot_velocity(double vx, double vy, double w, double nx, double ny, double li, double& vn, double& vs) {
+  vn = -(vx * nx + vy * ny);
+  vs = -(-vx * ny + vy * nx) - w * li;
+}
+
 // The neighbour that a wall element which does not own the closest point to (px, py) has lost it to: the
 // previous element past its start, the next one past its end (closest_point_owned's two refusals).
 inline std::int32_t lost_to(const WallSegment& s, double px, double py) {
@@ -498,40 +522,26 @@ void Simulation::wall_forces() {
       end_history(c.contact);  // what was not carried to the neighbour
       continue;
     }
-    double d, nx, ny;
-    bool beyond = false;
     const double depth = depth_behind(s, px, py);  // > 0 only behind a solid-sided element's face
-    if (depth > 0.0) [[unlikely]] {
-      d = -depth;  // the overlap exceeds the radius, and n points into the solid: pushed back out
-      nx = s.open * s.uy;
-      ny = -s.open * s.ux;
-    } else {
+    bool beyond = false;
+    if (!(depth > 0.0)) {
       const double far = ri + reach;
       beyond = g.d2 >= far * far;  // as for pairs
       if (beyond && !(kSemiImplicit && c.contact.fn > 0.0)) {
         end_history(c.contact);
         continue;
       }
-      d = std::sqrt(g.d2);
-      // Centre exactly on the element: pushed to its right (a thin wall), or out of the solid.
-      nx = s.open == 0 ? -s.uy : s.open * s.uy;
-      ny = s.open == 0 ? s.ux : -s.open * s.ux;
-      if (d > 0.0) {
-        nx = g.dx / d;
-        ny = g.dy / d;
-      }
     }
-    const double overlap = ri - d;
+    const WallNormal wn = depth > 0.0 ? behind_face(s, depth) : towards_gap(s, g);
+    const double nx = wn.nx, ny = wn.ny;
+    const double overlap = ri - wn.d;
     if (overlap > watched * ri) [[unlikely]] note_event(StepEvent::Kind::deep_overlap, c.i, c.seg, true, overlap);
     if (c.contact.shear == 0.0 && overlap > 0.0) [[unlikely]] carry_across_joint(slot, end, segments_, state_, reach);
     const double li = ri - 0.5 * overlap;
     SlotVelocity v;
-    v.vn = v.vn_moved = -(state_.vx[i] * nx + state_.vy[i] * ny);
-    v.vs = v.vs_moved = -(-state_.vx[i] * ny + state_.vy[i] * nx) - state_.omega[i] * li;
-    if constexpr (kSemiImplicit) {
-      v.vn = -(step_vx_[i] * nx + step_vy_[i] * ny);
-      v.vs = -(-step_vx_[i] * ny + step_vy_[i] * nx) - step_omega_[i] * li;
-    }
+    wall_slot_velocity(state_.vx[i], state_.vy[i], state_.omega[i], nx, ny, li, v.vn_moved, v.vs_moved);
+    v.vn = v.vn_moved, v.vs = v.vs_moved;
+    if constexpr (kSemiImplicit) wall_slot_velocity(step_vx_[i], step_vy_[i], step_omega_[i], nx, ny, li, v.vn, v.vs);
     InverseMass inv;  // the wall is immobile
     if constexpr (kWater || kSemiImplicit) {
       inv.n = state_.inv_mass[i];
@@ -548,14 +558,15 @@ void Simulation::wall_forces() {
     if constexpr (kRolling) {
       torque_[i] += rolling_torque(law, ri, f.contact_fn, state_.omega[i], state_.inv_inertia[i], lost);
     }
-    if (kRecord && s.records) {
-      seg_fx_[k] += fxw;
-      seg_fy_[k] += fyw;
-      const double cx = px + nx * li - seg_base_x_[k], cy = py + ny * li - seg_base_y_[k];
-      seg_moment_[k] += cx * fyw - cy * fxw;
-    }
+    if (kRecord && s.records) record_segment_load(k, fxw, fyw, px + nx * li, py + ny * li);
   }
   book(ledger_, lost, drag_power_);
+}
+
+void Simulation::record_segment_load(std::size_t k, double fx, double fy, double cx, double cy) {
+  seg_fx_[k] += fx;
+  seg_fy_[k] += fy;
+  seg_moment_[k] += (cx - seg_base_x_[k]) * fy - (cy - seg_base_y_[k]) * fx;
 }
 
 // Leapfrog (Cundall's central differences): v(t+dt/2) = v(t-dt/2) + dt F(t)/m, x(t+dt) = x(t) + dt v(t+dt/2).

@@ -132,6 +132,8 @@ class Simulation {
   template <bool kSemiImplicit, bool kWater, bool kRecord, bool kRolling, bool kPairs>
   void wall_forces();
   void clear_segment_loads();  // the recording walls' forces and moments, before a step books them
+  // Adds a wall slot's force (fx, fy) at the contact point (cx, cy) to recording element k's force and moment.
+  void record_segment_load(std::size_t k, double fx, double fy, double cx, double cy);
   template <bool kSemiImplicit, bool kDamping>
   void integrate();
   template <bool kPairs>
