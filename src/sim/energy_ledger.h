@@ -13,15 +13,22 @@
 //   the step nothing: summed over the steps, m g . v_mid dt is m g . (x - x0) - dt/2 m g . (v - v0), so it
 //   is computed when asked from the mass-weighted sums of position and velocity (GravityBook) now, at the
 //   start, and of the disks removed when they were removed;
-// - the contact terms with the velocity their force was computed from (the half-step-behind velocity, as the
-//   step itself does): normal_damping is the normal dashpot's η vn² plus the spring energy the no-tension
-//   clip drops; tangential_damping the tangential dashpot's η vs² while sticking; friction the energy a
-//   Coulomb slip takes from the contact (−fs vs dt less the change of the tangential spring's energy), and
-//   the tangential spring's energy the clip drops; drag the water drag's −f v. The spring a separating
-//   contact still holds is not booked (at most (μ fn)²/(2 ks) of its last step: O(Δt²), in the residual).
-// The contact terms therefore carry an O(Δt) bookkeeping error of their own, like the dashpot and the slip
-// themselves (the leapfrog is first order for velocity-dependent forces, second for springs and gravity):
-// the residual shrinks as Δt for a dissipative flow and as Δt² for elastic contacts (tests/unit/sim).
+// - the normal contact terms and the drag with the velocity their force was computed from: normal_damping is the
+//   normal dashpot's η vn² plus the spring energy the no-tension clip drops; drag the water drag's −f v;
+// - the tangential terms, under the lagged scheme likewise: tangential_damping the tangential dashpot's η vs²
+//   while sticking; friction the energy a Coulomb slip takes from the contact (−fs vs dt less the change of the
+//   tangential spring's energy), and the tangential spring's energy the clip drops. The spring a separating
+//   contact still holds is not booked (at most (μ fn)²/(2 ks) of its last step: O(Δt²), in the residual);
+// - the tangential terms, under the semi-implicit scheme, as the kicks applied them: over each step's interval,
+//   the mean of the law's tangential force at its two ends times the displacement over it, less what the spring
+//   gained (simulation.cpp, Dissipation::tangential_interval), to friction where the contact slipped at either
+//   end, to tangential_damping otherwise; a contact's end books the spring it drops.
+// Under the lagged scheme the contact terms carry an O(Δt) bookkeeping error of their own, like the dashpot and
+// the slip themselves (the leapfrog is first order for velocity-dependent forces, second for springs and
+// gravity): the residual shrinks as Δt for a dissipative flow and as Δt² for elastic contacts. Under the
+// semi-implicit scheme it shrinks as Δt² for both (tests/unit/sim). Where contacts stick and slip by turns from
+// one step to the next, as in a dense pile, a tangential force booked at the velocity it was computed from would
+// be first order off: the estimate misses the change of the other forces within the step at every turn.
 #pragma once
 
 #include <nlohmann/json.hpp>

@@ -114,6 +114,7 @@ struct Dissipation {
   double* rolling = nullptr;              // J/m
   double half_ks = 0.0;                   // ks / 2 of the contact's law: its class's, or with pairs set per contact
   double dt = 0.0;
+  double inv_dt = 0.0;
 
   // The clip: the spring energy the no-tension clip drops (the spring force at vn did no work), and the
   // tangential history it ends.
@@ -129,7 +130,39 @@ struct Dissipation {
   }
   // Rolling resistance's torque on i (j had its opposite) against w_rel = w_i - w_j: -torque w_rel dt >= 0.
   void rolled(double torque, double w_rel) { *rolling -= torque * w_rel * dt; }
+  // Under the semi-implicit scheme, what the tangential force took over the last step's interval, exactly as the
+  // kicks applied it: the leapfrog's kick at each step gives the kinetic energy F v_mid dt, which summed over the
+  // steps is, interval by interval, the mean of the forces at its two ends times the displacement over it,
+  // (fs_last + fs_now) / 2 vs_moved dt; less what the spring gained from `before` (the shear at the last step) to
+  // `after`. Exact for any branch the law took at either end (stick, slip, clip, the contact's end), so that the
+  // dashpot and the slip, at velocities estimated within the step, are booked at what they did. To friction where
+  // the contact slipped at either end, to the tangential dashpot otherwise.
+  void tangential_interval(double before, double after, double fs_last, double fs_now, double vs_moved,
+                           bool slipped) {
+    const double lost = half_ks * (before * before - after * after) - 0.5 * (fs_last + fs_now) * vs_moved * dt;
+    if (slipped) {
+      *friction += lost;
+    } else {
+      tangential += lost * inv_dt;
+    }
+  }
 };
+
+// What the semi-implicit scheme's law tells its ledger while it runs: the normal terms as they are taken; the
+// tangential ones are booked after it, over the step's interval (Dissipation::tangential_interval).
+struct NormalSink {
+  Dissipation& d;
+  void clipped(double spring_force, double vn, double /*shear_before*/) { d.normal += spring_force * vn; }
+  void pushed(double eta_n, double vn) { d.pushed(eta_n, vn); }
+  void stuck(double /*eta_s*/, double /*vs*/) {}
+  void slipped(double /*before*/, double /*after*/, double /*fs*/, double /*vs*/) {}
+};
+
+// Whether a contact's law force of the last step, fs_last with fn_last, was the Coulomb cap (the law sets it to
+// mu fn exactly when it slips).
+inline bool slipped_last(const ContactLaw& law, double fn_last, double fs_last) {
+  return fs_last != 0.0 && std::abs(fs_last) >= law.mu * fn_last;
+}
 
 // A contact's history ends (separated, or out of reach). Its tangential spring is not booked: once apart it
 // holds at most (mu fn)^2 / (2 ks) of the last touching step's fn (the Coulomb cap cut it back as fn fell),
@@ -157,10 +190,15 @@ struct SlotVelocity {
 };
 
 // A contact out of touch since the last step, under the semi-implicit scheme: the impulse its end within the
-// step still owes (contact_end_force) when it pushed at the last step; its history ends.
-inline SlotForce ended_contact(const ContactLaw& law, ContactState& c, double overlap, double vn, double dt) {
+// step still owes (contact_end_force) when it pushed at the last step, and what its tangential force took over the
+// step (its spring dropped); its history ends.
+inline SlotForce ended_contact(const ContactLaw& law, ContactState& c, double overlap, SlotVelocity v, double dt,
+                               Dissipation& d) {
   SlotForce out;
-  if (c.fn > 0.0) out.fn = contact_end_force(c.fn, law.kn * overlap - c.eta_n * vn, dt);
+  if (c.fn > 0.0) {
+    out.fn = contact_end_force(c.fn, law.kn * overlap - c.eta_n * v.vn, dt);
+    d.tangential_interval(c.shear, 0.0, c.fs, 0.0, v.vs_moved, slipped_last(law, c.fn, c.fs));
+  }
   end_history(c);
   return out;
 }
@@ -170,8 +208,10 @@ inline SlotForce ended_contact(const ContactLaw& law, ContactState& c, double ov
 // film. Adds what it dissipated to `d`.
 // Under the semi-implicit scheme a touching contact takes its velocity at the step from its own spring-dashpot
 // (model/contact_law.h, semi_implicit_velocity) and keeps the law's forces for the next step.
+// Inlined into its loops by force: GCC 12 kept the wet one out of line, and the dry one too once the tangential
+// ledger was added (5 % more of the bench's instructions than inlined, callgrind on `bench --case pile collapse`).
 template <bool kSemiImplicit, bool kWater>
-inline SlotForce slot_force(const ContactLaw& law, ContactState& c, double overlap, SlotVelocity v, double dt,
+[[gnu::always_inline]] inline SlotForce slot_force(const ContactLaw& law, ContactState& c, double overlap, SlotVelocity v, double dt,
                             InverseMass inv, Dissipation& d) {
   SlotForce out;
   if (overlap > 0.0) {
@@ -200,7 +240,14 @@ inline SlotForce slot_force(const ContactLaw& law, ContactState& c, double overl
       cv.vn_clipped = cv.vn_clipped - h * inv.n * c.fn;  // half a step on without its own force
     }
     const double f_last = c.fn, fs_last = c.fs;
-    const ContactForce f = spring_dashpot_coulomb(law, c, overlap, cv, d);
+    [[maybe_unused]] const double shear_last = c.shear;
+    ContactForce f;
+    if constexpr (kSemiImplicit) {
+      f = spring_dashpot_coulomb(law, c, overlap, cv, NormalSink{d});
+      d.tangential_interval(shear_last, c.shear, fs_last, f.fs, v.vs_moved, f.slipped || slipped_last(law, f_last, fs_last));
+    } else {
+      f = spring_dashpot_coulomb(law, c, overlap, cv, d);
+    }
     out.fn = out.contact_fn = f.fn;
     out.fs = f.fs;
     if constexpr (kSemiImplicit) {
@@ -222,7 +269,7 @@ inline SlotForce slot_force(const ContactLaw& law, ContactState& c, double overl
     c.fn = f.fn;  // for the semi-implicit scheme's next step (its first step is a lagged one)
     c.fs = f.fs;
   } else if constexpr (kSemiImplicit) {
-    out = ended_contact(law, c, overlap, v.vn, dt);
+    out = ended_contact(law, c, overlap, v, dt, d);
   } else {
     end_history(c);
   }
@@ -260,6 +307,7 @@ inline Dissipation dissipation_for(const ContactLaw& law, double dt, EnergyLedge
   d.rolling = &ledger.rolling_resistance;
   d.half_ks = 0.5 * law.ks;
   d.dt = dt;
+  d.inv_dt = 1.0 / dt;
   return d;
 }
 
@@ -468,7 +516,7 @@ void Simulation::pair_forces() {
     }
     const ContactLaw& law = kPairs ? laws[mat[i] * rows + mat[j]].law : class_law;
     if constexpr (kPairs) lost.half_ks = 0.5 * law.ks;
-    const SlotForce f = beyond ? ended_contact(law, c.contact, overlap, v.vn, dt)
+    const SlotForce f = beyond ? ended_contact(law, c.contact, overlap, v, dt, lost)
                                : slot_force<kSemiImplicit, kWater>(law, c.contact, overlap, v, dt, inv, lost);
     // Force on j: fn n + fs t, t = (-ny, nx); on i the opposite. Both get torque -fs * lever.
     const double fxj = f.fn * nx - f.fs * ny, fyj = f.fn * ny + f.fs * nx;
@@ -549,7 +597,7 @@ void Simulation::wall_forces() {
     }
     const ContactLaw& law = kPairs ? laws[state_.material[i] * rows + s.material].law : class_law;
     if constexpr (kPairs) lost.half_ks = 0.5 * law.ks;
-    const SlotForce f = beyond ? ended_contact(law, c.contact, overlap, v.vn, dt)
+    const SlotForce f = beyond ? ended_contact(law, c.contact, overlap, v, dt, lost)
                                : slot_force<kSemiImplicit, kWater>(law, c.contact, overlap, v, dt, inv, lost);
     const double fxw = f.fn * nx - f.fs * ny, fyw = f.fn * ny + f.fs * nx;  // force on the wall
     fx_[i] -= fxw;

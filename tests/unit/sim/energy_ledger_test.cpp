@@ -218,5 +218,45 @@ TEST(EnergyLedger, SettlingPileClosesWithinTheDashpotBound) {
   EXPECT_LT(std::abs(residual(*sim)), bound);
 }
 
+// The frictional pile of the test above, 2 s of its fall and first impacts at dt, dt/2 and dt/4: the residual as
+// a fraction of the work, and the observed order (least-squares slope of its log against log dt).
+double frictional_pile_order(const char* scheme) {
+  char json[2048];
+  std::snprintf(json, sizeof json, R"({
+    "gravity": [0, -9.81], "integration": {"scheme": "%s"},
+    "particles": {"generator": {"region": {"min": [0.5, 0.5], "max": [9.5, 12]}, "count": 150,
+      "median_radius": 0.3, "sigma": 0.2, "min_radius": 0.2, "max_radius": 0.45, "seed": 3}},
+    "geometry": {"walls": [{"name": "box", "points": [[0, 20], [0, 0], [10, 0], [10, 20]], "solid_side": "right"}]},
+    "contact": {"particle_particle": {"kn": 9e6, "ks": 3e6, "mu": 0.3, "restitution": 0.5},
+                "particle_wall": {"kn": 9e6, "ks": 3e6, "mu": 0.3, "restitution": 0.5}},
+    "time": {"dt": 1e-4, "end": 10, "output_interval": 0.1}})",
+                scheme);
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int n = 0;
+  for (double dt : {2e-4, 1e-4, 5e-5}) {
+    Scene scene = load_scene_text(json, "ledger_test.json");
+    scene.time.dt = dt;
+    auto sim = make_simulation(scene, initial_state(scene));
+    sim->begin_ledger();
+    while (sim->time() < 2.0) sim->step();
+    const double f = residual(*sim) / sim->ledger().work_done();
+    std::printf("frictional pile, %s, dt %g: residual %.3g of the work\n", scheme, dt, f);
+    const double x = std::log(dt), y = std::log(std::abs(f));
+    sx += x, sy += y, sxx += x * x, sxy += x * y, ++n;
+  }
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+TEST(EnergyLedger, FrictionalPileResidualShrinksAsDtSquaredUnderTheSemiImplicitScheme) {
+  // Where contacts stick and slip by turns from one step to the next, the velocity a term was computed from is off
+  // by the change of the other forces within the step at every turn: booked at it, the tangential force's work has
+  // a first-order error (measured 1.15 here before this scheme booked it over each step's interval; the lagged
+  // scheme's ledger, off by its dashpots' lag too, 1.01). Booked as the kicks applied it, what is left is second
+  // order (measured 2.06; the pile is chaotic, so the three runs differ, hence 1.8).
+  const double order = frictional_pile_order("semi_implicit");
+  std::printf("frictional pile, semi-implicit: observed order %.2f\n", order);
+  EXPECT_GT(order, 1.8);
+}
+
 }  // namespace
 }  // namespace debrisbox
