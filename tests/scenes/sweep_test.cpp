@@ -237,5 +237,47 @@ TEST(Sweep, BadInputIsRefusedBeforeAnyRun) {
   }
 }
 
+TEST(Sweep, ZipRunsTheKthValuesTogether) {
+  ScratchDir dir("sweep-zip");
+  spit(dir / "box.json", small_box());
+  const auto r = run_cli(dir, "sweep box.json --zip --set /time/end=0.1,0.2 --set /time/output_interval=0.05,0.1 -o sw --no-render");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const SweepCsv csv = read_sweep_csv(dir / "sw/sweep.csv");
+  ASSERT_EQ(csv.rows.size(), 2u);
+  EXPECT_EQ(csv.at(0, "/time/end"), "0.1");
+  EXPECT_EQ(csv.at(0, "/time/output_interval"), "0.05");
+  EXPECT_EQ(csv.at(1, "/time/end"), "0.2");
+  EXPECT_EQ(csv.at(1, "/time/output_interval"), "0.1");
+  EXPECT_EQ(std::stod(csv.at(1, "time.to")), 0.2);
+  EXPECT_NE(csv.comments[0].find("points of /time/end (2) with /time/output_interval (2)"), std::string::npos) << csv.comments[0];
+  const auto bad = run_cli(dir, "sweep box.json --zip --set /time/end=0.1,0.2 --set /time/dt=1e-4 -o sw2");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("with --zip, lists of one length"), std::string::npos) << bad.err;
+}
+
+TEST(Sweep, ResumeKeepsTheRunsThatFinishedAndRunsTheRest) {
+  ScratchDir dir("sweep-resume");
+  spit(dir / "box.json", small_box());
+  const std::string sweep = "sweep box.json --set /time/end=0.1,0.2,0.3 --jobs 1 -o sw --no-render -q";
+  ASSERT_EQ(run_cli(dir, sweep).status, 0);
+  const std::string whole = slurp(dir / "sw/sweep.csv");
+  // One run lost (as a killed sweep leaves a run not finished): only it runs again.
+  fs::remove_all(dir / "sw/run-001");
+  const auto kept_time = fs::last_write_time(dir / "sw/run-000/summary.json");
+  const auto r = run_cli(dir, sweep + " --resume");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(fs::last_write_time(dir / "sw/run-000/summary.json"), kept_time) << "a finished run was run again";
+  EXPECT_TRUE(fs::exists(dir / "sw/run-001/summary.json"));
+  const SweepCsv a = read_sweep_csv(dir / "sw/sweep.csv");
+  ASSERT_EQ(a.rows.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(a.at(k, "exit_status"), "0");
+  spit(dir / "whole.csv", whole);
+  EXPECT_EQ(a.at(1, "final.kinetic_energy"), read_sweep_csv(dir / "whole.csv").at(1, "final.kinetic_energy"));
+  // Another grid in the folder: nothing is kept.
+  const auto other = run_cli(dir, "sweep box.json --set /time/end=0.1,0.25 --jobs 1 -o sw --no-render -q --resume");
+  ASSERT_EQ(other.status, 0) << other.err;
+  EXPECT_NE(fs::last_write_time(dir / "sw/run-000/summary.json"), kept_time);
+}
+
 }  // namespace
 }  // namespace debrisbox

@@ -44,6 +44,7 @@ struct SweepSetup {
   fs::path dir, cache, exe;
   std::size_t jobs = 1;
   int seeds = 1;
+  bool zip = false;
 };
 
 // The chain before any run: as its files say, else (a file valid only with the sweep's values) with the first
@@ -97,7 +98,7 @@ std::optional<std::uint64_t> base_seed(const std::string& file, const std::vecto
 void add_runs(SweepSetup& s, const std::vector<Scene>& chain) {
   const std::string root_prefix = chain.size() == 1 ? std::string() : chain_names(chain).back();
   std::map<std::size_t, std::optional<std::uint64_t>> seeds;  // per grid point
-  for (const SweepRun& run : sweep_runs(s.parameters, s.seeds)) {
+  for (const SweepRun& run : sweep_runs(s.parameters, s.seeds, s.zip)) {
     std::vector<Override> overrides = run_overrides(s.parameters, run);
     if (!seeds.count(run.point)) seeds[run.point] = base_seed(s.scene_file, overrides, chain.front());
     SweepResult r;
@@ -113,7 +114,8 @@ std::string grid_text(const SweepSetup& s) {
   std::string grid;
   for (const SweepParameter& p : s.parameters) {
     if (p.values.size() < 2) continue;
-    grid += (grid.empty() ? "grid " : " x ") + p.label() + " (" + std::to_string(p.values.size()) + ")";
+    grid += (grid.empty() ? (s.zip ? "points of " : "grid ") : (s.zip ? " with " : " x ")) + p.label() + " (" +
+            std::to_string(p.values.size()) + ")";
   }
   return (grid.empty() ? std::string("no values swept") : grid) + ", " + std::to_string(s.seeds) +
          (s.seeds == 1 ? " seed" : " seeds") + " per point, " + std::to_string(s.results.size()) + " runs";
@@ -141,6 +143,7 @@ SweepSetup prepare_sweep(const SweepOptions& o) {
   s.parameters = parse_sweep_parameters(o.sets);
   s.scene_file = o.scene_file;
   s.seeds = o.seeds;
+  s.zip = o.zip;
   bool as_files = true;
   const std::vector<Scene> chain = preflight_chain(o.scene_file, s.parameters, as_files);
   std::vector<Override> targets;
@@ -193,6 +196,18 @@ std::vector<Running>::iterator ended_run(std::vector<Running>& running) {
   return std::find_if(running.begin(), running.end(), [](Running& r) { return r.child.try_wait().has_value(); });
 }
 
+// A finished run's summary.json into its row.
+void read_summary(const SweepSetup& s, std::size_t k, SweepResult& row) {
+  try {
+    const nlohmann::json summary = nlohmann::json::parse(read_file(run_dir(s, k) / "summary.json"));
+    row.headlines = headline_numbers(summary);
+    const nlohmann::json* rate = summary.contains("process") ? &summary["process"] : nullptr;
+    if (rate && rate->contains("particle_steps_per_s")) row.particle_steps_per_s = (*rate)["particle_steps_per_s"].get<double>();
+  } catch (const std::exception& e) {
+    row.message = std::string("exit status 0 but no readable summary.json: ") + e.what();
+  }
+}
+
 // A run has ended: its output becomes log.txt (atomically), its summary.json its row.
 void collect(SweepSetup& s, const Running& r, int status) {
   SweepResult& row = s.results[r.index];
@@ -208,14 +223,42 @@ void collect(SweepSetup& s, const Running& r, int status) {
     if (row.message.empty()) row.message = "exit status " + std::to_string(status) + " without a message";
     return;
   }
+  read_summary(s, r.index, row);
+}
+
+// --resume: the runs of DIR/sweep.csv that finished (with their summary.json there), when its '#' lines are this
+// sweep's (the same program, scene, hash, grid and run command), as run index -> wall time; none otherwise.
+std::map<std::size_t, double> finished_before(const SweepSetup& s) {
+  std::map<std::size_t, double> finished;
+  std::error_code ec;
+  if (!fs::exists(s.dir / "sweep.csv", ec)) return finished;
+  SweepCsvRead before;
   try {
-    const nlohmann::json summary = nlohmann::json::parse(read_file(run_dir(s, r.index) / "summary.json"));
-    row.headlines = headline_numbers(summary);
-    const nlohmann::json* rate = summary.contains("process") ? &summary["process"] : nullptr;
-    if (rate && rate->contains("particle_steps_per_s")) row.particle_steps_per_s = (*rate)["particle_steps_per_s"].get<double>();
-  } catch (const std::exception& e) {
-    row.message = std::string("exit status 0 but no readable summary.json: ") + e.what();
+    before = read_sweep_csv(s.dir / "sweep.csv");
+  } catch (const std::exception&) {
+    return finished;  // not a sweep.csv this program wrote: every run runs
   }
+  if (before.comments != s.comments) return finished;
+  for (const SweepRowRead& row : before.rows) {
+    for (std::size_t k = 0; k < s.results.size(); ++k) {
+      if (s.results[k].run.folder == row.run && row.done() && fs::exists(run_dir(s, k) / "summary.json", ec)) {
+        finished[k] = row.wall_s;
+      }
+    }
+  }
+  return finished;
+}
+
+// --resume: the finished runs read back as their run would have been collected; returns how many.
+std::size_t keep_finished(SweepSetup& s) {
+  const std::map<std::size_t, double> finished = finished_before(s);
+  for (const auto& [k, wall] : finished) {
+    SweepResult& row = s.results[k];
+    row.status = 0;
+    row.wall_s = wall;
+    read_summary(s, k, row);
+  }
+  return finished.size();
 }
 
 void write_table(const SweepSetup& s) {
@@ -234,7 +277,13 @@ int run_all(SweepSetup& s, SweepProgress& progress) {
       for (Running& r : running) r.child.send_signal(stop_signal);
       passed_on = true;
     }
-    while (!stop_signal && running.size() < s.jobs && next < s.results.size()) launch(s, next++, running);
+    while (!stop_signal && running.size() < s.jobs && next < s.results.size()) {
+      if (s.results[next].status) {
+        ++next;  // finished in an earlier sweep (--resume)
+        continue;
+      }
+      launch(s, next++, running);
+    }
     if (running.empty()) return stop_signal;
     if (const auto ended = ended_run(running); ended != running.end()) {
       const int status = ended->child.status()->shell_code();
@@ -302,9 +351,10 @@ int sweep_command(const SweepOptions& options) {
     return kExitBadInput;
   }
   folder->clear_leftovers(false);
+  const std::size_t kept = options.resume ? keep_finished(s) : 0;
   write_table(s);
   const InterruptGuard interrupts;
-  SweepProgress progress(s.results.size(), !options.quiet);
+  SweepProgress progress(s.results.size() - kept, !options.quiet);
   const int stop_signal = run_all(s, progress);
   progress.close();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -5,6 +5,8 @@
 // run is waited for by the others, then reused). A progress line goes to stderr (app/sweep/sweep_progress.h);
 // DIR/sweep.csv (app/sweep/sweep_table.h) is written again, atomically, as each run ends, and at the end the
 // plots of each headline number against each swept value go to DIR/plots/ (app/sweep/sweep_plots.h).
+// With --resume, a sweep into a DIR whose sweep.csv says the same (program version, scene and its hash, grid, run
+// command) keeps the runs that finished there (exit status 0 and their summary.json) and runs the others.
 //
 // Exit status: 0 when every run finished (exit status 0); 2 when the sweep itself is refused before any run
 // starts (no such scene, a malformed --set or an empty list, --set naming no scene of the chain, --jobs or
@@ -29,6 +31,8 @@ struct SweepOptions {
   std::string cache_dir;          // empty: out/.cache, as for a run
   bool quiet = false;             // no progress line and no closing line
   bool no_plots = false;          // --no-render: sweep.csv only
+  bool zip = false;               // the k-th values of the lists together, not their grid (app/sweep/sweep_grid.h)
+  bool resume = false;            // keep the runs an earlier sweep of the same grid into DIR finished (below)
 };
 
 // Runs the sweep and returns its exit status (above); prints errors to stderr.

@@ -80,17 +80,34 @@ std::string folder_name(std::size_t index, std::size_t total) {
   return "run-" + digits;
 }
 
+// The number of points: the grid's, or with `zip` the common length of the lists.
+std::size_t point_count(const std::vector<SweepParameter>& parameters, bool zip) {
+  std::size_t points = 1;
+  if (zip && !parameters.empty()) {
+    points = parameters.front().values.size();
+    for (const SweepParameter& p : parameters) {
+      if (p.values.size() != points) {
+        throw SceneError("", "--set", "with --zip, lists of one length (" + std::to_string(points) + " values, as " +
+                                          json_quote(parameters.front().label()) + ")",
+                         json_quote(p.label()) + " with " + std::to_string(p.values.size()));
+      }
+    }
+    return points;
+  }
+  for (const SweepParameter& p : parameters) points *= p.values.size();
+  return points;
+}
+
 }  // namespace
 
-std::vector<SweepRun> sweep_runs(const std::vector<SweepParameter>& parameters, int seeds) {
-  std::size_t points = 1;
-  for (const SweepParameter& p : parameters) points *= p.values.size();
+std::vector<SweepRun> sweep_runs(const std::vector<SweepParameter>& parameters, int seeds, bool zip) {
+  const std::size_t points = point_count(parameters, zip);
   const std::size_t total = points * static_cast<std::size_t>(std::max(seeds, 1));
   std::vector<SweepRun> runs;
   for (std::size_t point = 0; point < points; ++point) {
-    std::vector<std::size_t> values(parameters.size());
+    std::vector<std::size_t> values(parameters.size(), point);
     std::size_t rest = point;
-    for (std::size_t k = parameters.size(); k-- > 0;) {  // the last parameter varies fastest
+    for (std::size_t k = parameters.size(); !zip && k-- > 0;) {  // the last parameter varies fastest
       values[k] = rest % parameters[k].values.size();
       rest /= parameters[k].values.size();
     }

@@ -41,8 +41,9 @@ struct SweepRun {
   int seed_offset = 0;              // 0 .. seeds - 1
 };
 
-// Every run: grid point after grid point, the seeds of a point one after the other.
-std::vector<SweepRun> sweep_runs(const std::vector<SweepParameter>& parameters, int seeds);
+// Every run: grid point after grid point, the seeds of a point one after the other. `zip`: the points are not the
+// grid but the k-th values of every list together (point k), the lists of equal length (SceneError otherwise).
+std::vector<SweepRun> sweep_runs(const std::vector<SweepParameter>& parameters, int seeds, bool zip = false);
 
 // The overrides of one run, in parameter order (the seed's is the caller's: it depends on the chain).
 std::vector<Override> run_overrides(const std::vector<SweepParameter>& parameters, const SweepRun& run);

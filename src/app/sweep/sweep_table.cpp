@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "io/atomic_file.h"
+#include "io/csv_table.h"
 #include "io/table_writer.h"
 
 namespace debrisbox {
@@ -102,6 +104,49 @@ std::string sweep_csv(const std::vector<std::string>& comments, const std::vecto
   TableText csv(sweep_table(parameters, headlines));
   for (const SweepResult& r : results) csv.add(row(parameters, headlines, r));
   return csv_comments(comments) + csv.text();
+}
+
+namespace {
+
+std::size_t column_of(const std::vector<std::string>& header, const std::string& name, const std::filesystem::path& path) {
+  const auto it = std::find(header.begin(), header.end(), name);
+  if (it == header.end()) throw std::runtime_error(path.string() + ": no column " + name);
+  return static_cast<std::size_t>(it - header.begin());
+}
+
+}  // namespace
+
+SweepCsvRead read_sweep_csv(const std::filesystem::path& path) {
+  std::istringstream in(read_file(path));
+  SweepCsvRead out;
+  std::vector<std::string> header;
+  std::size_t run = 0, status = 0, wall = 0, message = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    if (line[0] == '#') {
+      out.comments.push_back(line.rfind("# ", 0) == 0 ? line.substr(2) : line.substr(1));
+      continue;
+    }
+    const std::vector<std::string> cells = split_csv_line(line);
+    if (header.empty()) {
+      header = cells;
+      run = column_of(header, "run", path);
+      status = column_of(header, "exit_status", path);
+      wall = column_of(header, "wall_time_s", path);
+      message = column_of(header, "message", path);
+      continue;
+    }
+    SweepRowRead r;
+    const auto cell = [&](std::size_t k) { return k < cells.size() ? cells[k] : std::string(); };
+    r.run = cell(run);
+    if (!cell(status).empty()) r.status = std::atoi(cell(status).c_str());
+    if (!cell(wall).empty()) r.wall_s = std::strtod(cell(wall).c_str(), nullptr);
+    r.message = cell(message);
+    out.rows.push_back(std::move(r));
+  }
+  if (header.empty()) throw std::runtime_error(path.string() + ": no header");
+  return out;
 }
 
 }  // namespace debrisbox

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -51,5 +52,23 @@ std::string first_error_line(const std::string& output);
 // The whole of sweep.csv: `comments` as '#' lines, then the header and the rows.
 std::string sweep_csv(const std::vector<std::string>& comments, const std::vector<SweepParameter>& parameters,
                       const std::vector<SweepResult>& results);
+
+// A sweep.csv read back: its '#' lines (without the "# "), and per row the run's folder, exit status (none: not
+// run), wall time and message.
+struct SweepRowRead {
+  std::string run;
+  std::optional<int> status;
+  double wall_s = std::numeric_limits<double>::quiet_NaN();
+  std::string message;
+
+  bool done() const { return status && *status == 0 && message.empty(); }
+};
+struct SweepCsvRead {
+  std::vector<std::string> comments;
+  std::vector<SweepRowRead> rows;
+};
+
+// std::runtime_error when the file cannot be read or lacks the run, exit_status, wall_time_s or message column.
+SweepCsvRead read_sweep_csv(const std::filesystem::path& path);
 
 }  // namespace debrisbox

@@ -74,5 +74,24 @@ TEST(SweepGrid, FolderNamesWidenPastAThousandRuns) {
   EXPECT_EQ(many.back().folder, "run-1199");
 }
 
+TEST(SweepGrid, ZippedListsGiveOnePointPerPositionAndMustBeOfOneLength) {
+  const std::vector<SweepParameter> p = parse_sweep_parameters({"/a=1,2,3", "/b=x,y,z"});
+  const std::vector<SweepRun> runs = sweep_runs(p, 2, true);
+  ASSERT_EQ(runs.size(), 6u);
+  EXPECT_EQ(runs[2].point, 1u);
+  EXPECT_EQ(runs[2].values, (std::vector<std::size_t>{1, 1}));
+  EXPECT_EQ(runs[5].values, (std::vector<std::size_t>{2, 2}));
+  EXPECT_EQ(runs[5].seed_offset, 1);
+  EXPECT_EQ(runs[5].folder, "run-005");
+  try {
+    sweep_runs(parse_sweep_parameters({"/a=1,2,3", "/b=x,y"}), 1, true);
+    ADD_FAILURE() << "lists of two lengths zipped";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("with --zip, lists of one length (3 values, as \"/a\"), found \"/b\" with 2"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace debrisbox
