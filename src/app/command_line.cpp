@@ -142,6 +142,9 @@ void declare_sweep(CLI::App& command, CommandLineValues& v) {
   add_cache_option(command, o.cache_dir);
   add_quiet_option(command, o.quiet);
   add_no_render_option(command, o.no_plots, "no plots (sweep.csv only)");
+  command.add_flag("--zip", o.zip, "run the k-th values of every --set list together (lists of one length), not every combination");
+  command.add_flag("--resume", o.resume,
+                   "keep the runs an earlier sweep of the same grid into the folder finished, run the others");
 }
 
 int run_sweep(CommandLineValues& v) { return sweep_command(v.sweep); }
@@ -158,6 +161,21 @@ void declare_verify(CLI::App& command, CommandLineValues& v) {
 
 int run_verify(CommandLineValues& v) { return verify_command(v.verify); }
 
+void declare_calibrate(CLI::App& command, CommandLineValues& v) {
+  CalibrateOptions& o = v.calibrate;
+  command.add_option("spec", o.spec_file, "calibration spec (JSON): scenes, parameters, targets, seeds, search")
+      ->required()
+      ->check(CLI::ExistingFile);
+  add_output_option(command, o.output_dir, "campaign folder", "out/<spec name>-calibrate/");
+  add_jobs_option(command, o.jobs);
+  command.add_flag("--resume", o.resume, "continue the campaign in the folder where it stopped");
+  add_cache_option(command, o.cache_dir);
+  add_quiet_option(command, o.quiet);
+  add_no_render_option(command, o.no_plots, "no plots (points.csv, best.json and best/ only)");
+}
+
+int run_calibrate(CommandLineValues& v) { return calibrate_command(v.calibrate); }
+
 constexpr Command kRunScene{"", "run a scene: debrisbox SCENE.json [OPTIONS]", declare_scene_run, run_scene};
 
 constexpr Command kSubcommands[] = {
@@ -170,6 +188,8 @@ constexpr Command kSubcommands[] = {
     {"render", "draw a finished run's frames again, without simulating", declare_render, run_render},
     {"sweep", "run a scene over a grid of --set values (and seeds) and tabulate the results", declare_sweep, run_sweep},
     {"verify", "how far the results can be trusted: seeds, perturbations, dt and Kn", declare_verify, run_verify},
+    {"calibrate", "search a spec's parameters for the values that meet its targets, over seeds", declare_calibrate,
+     run_calibrate},
 };
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "app/bench/bench.h"
+#include "app/calibrate/calibrate_command.h"
 #include "app/export/export_command.h"
 #include "app/render/render_run.h"
 #include "app/run/run_scene.h"
@@ -56,6 +57,7 @@ struct CommandLineValues {
   RenderOptions render;
   SweepOptions sweep;
   VerifyOptions verify;
+  CalibrateOptions calibrate;
 };
 
 struct Command {

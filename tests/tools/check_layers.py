@@ -39,6 +39,7 @@ APP = {
     "render": ["run"],
     "sweep": ["chain", "run"],
     "verify": ["chain", "run", "sweep"],
+    "calibrate": ["chain", "run", "sweep"],
     "check": ["chain", "run", "verify"],
 }
 # The files of src/app/ itself: the command table (app/command_line.h) declares every command's options and calls

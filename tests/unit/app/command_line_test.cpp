@@ -78,7 +78,7 @@ TEST(CommandLine, EveryCommandHasANameAndAOneLineDescription) {
     EXPECT_NE(c.declare, nullptr);
     EXPECT_NE(c.run, nullptr);
   }
-  EXPECT_EQ(names, (std::set<std::string>{"check", "bench", "compare", "report", "export", "render", "sweep", "verify"}));
+  EXPECT_EQ(names, (std::set<std::string>{"check", "bench", "compare", "report", "export", "render", "sweep", "verify", "calibrate"}));
   EXPECT_STREQ(run_scene_command().name, "");
   EXPECT_GE(std::string(run_scene_command().description).size(), 20u);
 }
@@ -149,7 +149,7 @@ TEST(CommandLine, SharedOptionsHaveOneHelpTextEverywhere) {
     for (const auto& [command, option] : options_named(p.app, name)) where.insert(command);
     return where;
   };
-  EXPECT_EQ(commands_of("--cache"), (Where{"", "export", "sweep", "verify"}));
+  EXPECT_EQ(commands_of("--cache"), (Where{"", "calibrate", "export", "sweep", "verify"}));
   for (const auto& [command, option] : options_named(p.app, "--cache")) {
     EXPECT_TRUE(ends_with(option->get_description(), "folder for cached prerequisite states (default out/.cache/)"))
         << command << ": " << option->get_description();
@@ -162,18 +162,18 @@ TEST(CommandLine, SharedOptionsHaveOneHelpTextEverywhere) {
                                                      "SCENE (repeatable)"))
         << command << ": " << option->get_description();
   }
-  EXPECT_EQ(commands_of("--jobs"), (Where{"sweep", "verify"}));
+  EXPECT_EQ(commands_of("--jobs"), (Where{"calibrate", "sweep", "verify"}));
   for (const auto& [command, option] : options_named(p.app, "--jobs")) {
     EXPECT_EQ(option->get_description(), "runs at once (default: one per core)") << command;
   }
-  EXPECT_EQ(commands_of("-o"), (Where{"", "export", "render", "sweep", "verify"}));
+  EXPECT_EQ(commands_of("-o"), (Where{"", "calibrate", "export", "render", "sweep", "verify"}));
   for (const auto& [command, option] : options_named(p.app, "-o")) {
     EXPECT_TRUE(option->check_name("--output")) << command;
     EXPECT_NE(option->get_description().find(" (default "), std::string::npos) << command;
   }
-  EXPECT_EQ(commands_of("-q"), (Where{"", "sweep", "verify"}));
+  EXPECT_EQ(commands_of("-q"), (Where{"", "calibrate", "sweep", "verify"}));
   for (const auto& [command, option] : options_named(p.app, "-q")) EXPECT_TRUE(option->check_name("--quiet")) << command;
-  EXPECT_EQ(commands_of("--no-render"), (Where{"", "sweep"}));
+  EXPECT_EQ(commands_of("--no-render"), (Where{"", "calibrate", "sweep"}));
 }
 
 TEST(CommandLine, TheRunIsChosenWithoutASubcommandAndGetsItsValues) {
