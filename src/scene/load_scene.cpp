@@ -442,8 +442,13 @@ std::vector<Wall> read_geometry(const JsonReader& r, const std::vector<std::stri
 
 GlobalDamping read_damping(const JsonReader& d) {
   GlobalDamping gd;
-  gd.translational = d.number_or("translational", 0.0, NumberRule::non_negative(), kNs);
-  gd.rotational = d.number_or("rotational", 0.0, NumberRule::non_negative(), kNms);
+  const std::string form = d.string_or("form", "flat");
+  if (form != "flat" && form != "mass_proportional") {
+    throw SceneError(d.file(), d.key_path("form"), "\"flat\" or \"mass_proportional\"", json_quote(form));
+  }
+  gd.mass_proportional = form == "mass_proportional";
+  gd.translational = d.number_or("translational", 0.0, NumberRule::non_negative(), gd.mass_proportional ? "1/s" : kNs);
+  gd.rotational = d.number_or("rotational", 0.0, NumberRule::non_negative(), gd.mass_proportional ? "1/s" : kNms);
   return gd;
 }
 
@@ -701,7 +706,7 @@ Scene build_scene(const json& root, const std::string& file) {
     s.water = read_water(r.object("water", {"density", "drag_coefficients", "gap"},
                                   "an object {\"density\", \"drag_coefficients\", \"gap\"}"));
   }
-  if (r.has("damping")) s.damping = read_damping(r.object("damping", {"translational", "rotational"}));
+  if (r.has("damping")) s.damping = read_damping(r.object("damping", {"translational", "rotational", "form"}));
   s.time = read_time(r);
   s.integration = read_integration(r);
   if (r.has("start")) {

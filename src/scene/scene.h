@@ -142,10 +142,13 @@ struct Water {
   double gap = 0.0;               // m, film thickness across which drag still acts (0 = contact only)
 };
 
-// Global damping (paper eqs. 1-2): F = -translational * v, M = -rotational * omega.
+// Global damping (paper eqs. 1-2): F = -translational * v, M = -rotational * omega ("flat": the same C_i, D_i for
+// every disk), or in Cundall's mass-proportional form F = -translational * m v, M = -rotational * I omega (every disk
+// slowed at the same rate, whatever its size).
 struct GlobalDamping {
-  double translational = 0.0;  // N·s/m
-  double rotational = 0.0;     // N·m·s
+  double translational = 0.0;  // N·s/m (flat) or 1/s (mass_proportional)
+  double rotational = 0.0;     // N·m·s (flat) or 1/s (mass_proportional)
+  bool mass_proportional = false;
 };
 
 struct TimeSettings {

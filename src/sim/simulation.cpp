@@ -628,9 +628,11 @@ void Simulation::integrate() {
   const double dt = terms_.dt;
   const double gx = terms_.gravity.x, gy = terms_.gravity.y;
   [[maybe_unused]] double ct = 0.0, cr = 0.0;
+  [[maybe_unused]] bool by_mass = false;  // Cundall's form: C m, D I, so the rates ct, cr are the same for every disk
   if constexpr (kDamping) {
     ct = terms_.damping->translational * 0.5 * dt;
     cr = terms_.damping->rotational * 0.5 * dt;
+    by_mass = terms_.damping->mass_proportional;
   }
   const std::size_t n = state_.size();
   double* x = state_.x.data();
@@ -652,13 +654,14 @@ void Simulation::integrate() {
     const double alpha = torque_[i] * ii[i];
     [[maybe_unused]] const double vx0 = vx[i], vy0 = vy[i], w0 = w[i];
     if constexpr (kDamping) {
-      const double c = ct * im[i], d = cr * ii[i];
+      const double c = by_mass ? ct : ct * im[i], d = by_mass ? cr : cr * ii[i];
       vx[i] = (vx0 * (1.0 - c) + dt * ax) / (1.0 + c);
       vy[i] = (vy0 * (1.0 - c) + dt * ay) / (1.0 + c);
       w[i] = (w0 * (1.0 - d) + dt * alpha) / (1.0 + d);
       const double sx = vx0 + vx[i], sy = vy0 + vy[i], sw = w0 + w[i];
-      sum_v2 += sx * sx + sy * sy;
-      sum_w2 += sw * sw;
+      // Weighted by the disk's mass and inertia in Cundall's form (its coefficients are C m, D I).
+      sum_v2 += (sx * sx + sy * sy) * (by_mass ? 1.0 / im[i] : 1.0);
+      sum_w2 += sw * sw * (by_mass ? 1.0 / ii[i] : 1.0);
     } else {
       vx[i] += dt * ax;
       vy[i] += dt * ay;

@@ -134,7 +134,12 @@ void print_terms(const Scene& s) {
     std::printf(")");
   }
   std::printf(", global damping %s", s.damping ? "on" : "off");
-  if (s.damping) std::printf(" (Ci %.4g N s/m, Di %.4g N m s)", s.damping->translational, s.damping->rotational);
+  if (s.damping && s.damping->mass_proportional) {
+    std::printf(" (Cundall's mass-proportional form: Ci = %.4g /s m_i, Di = %.4g /s I_i)", s.damping->translational,
+                s.damping->rotational);
+  } else if (s.damping) {
+    std::printf(" (Ci %.4g N s/m, Di %.4g N m s)", s.damping->translational, s.damping->rotational);
+  }
   std::printf(", wall probes %s", probes ? "on" : "off");
   if (s.stop) {
     std::printf(", stop when kinetic energy < %.4g J/m per particle after %.4g s", s.stop->kinetic_energy_per_particle,

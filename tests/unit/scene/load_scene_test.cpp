@@ -972,7 +972,7 @@ TEST(SceneOverrides, ThroughANonObject) {
 TEST(SceneOverrides, CreatingAnUnknownKeyIsAnError) {
   const SceneError e = load_error(kMinimal, {parse_override("/damping/translationl=5")}, "o.json");
   EXPECT_EQ(e.json_path(), "/damping/translationl");
-  EXPECT_CONTAINS(e.expected(), "one of the keys: rotational, translational");
+  EXPECT_CONTAINS(e.expected(), "one of the keys: form, rotational, translational");
   EXPECT_CONTAINS(e.found(), "did you mean \"translational\"?");
 }
 
