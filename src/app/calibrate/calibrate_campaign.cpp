@@ -59,6 +59,12 @@ void check_each_pointer_used(const CalibrationSpec& spec, const std::vector<Scen
                        json_quote(pointer));
     }
   }
+  for (const auto& [pointer, value] : spec.fixed) {
+    const std::string prefix = prefix_of(pointer);
+    if (!prefix.empty() && !all_names.count(prefix)) {
+      throw SceneError(spec.file, "/fixed", "pointers whose SCENE: is a scene of the chains run", json_quote(pointer));
+    }
+  }
   (void)scenes;
 }
 
@@ -66,6 +72,7 @@ void check_each_pointer_used(const CalibrationSpec& spec, const std::vector<Scen
 
 std::vector<std::string> point_sets(const CalibrationSpec& spec, const ScenePointers& scene, const UnitPoint& u) {
   std::vector<std::string> out;
+  for (const auto& [pointer, value] : scene.fixed) out.push_back(pointer + "=" + value);
   for (const auto& [k, pointer] : scene.pointers) {
     for (const auto& [p, value] : spec.parameters[k].sets_at(u[k])) {
       if (p == pointer) out.push_back(pointer + "=" + value);
@@ -77,6 +84,11 @@ std::vector<std::string> point_sets(const CalibrationSpec& spec, const ScenePoin
 std::vector<std::string> sweep_sets(const CalibrationSpec& spec, const ScenePointers& scene,
                                     const std::vector<UnitPoint>& points) {
   std::vector<std::string> out;
+  for (const auto& [pointer, value] : scene.fixed) {
+    std::string list;
+    for (std::size_t p = 0; p < points.size(); ++p) list += (p ? "," : "") + value;
+    out.push_back(pointer + "=" + list);
+  }
   for (const auto& [k, pointer] : scene.pointers) {
     std::string list;
     for (const UnitPoint& u : points) {
@@ -96,7 +108,7 @@ std::vector<ScenePointers> plan_scenes(const CalibrationSpec& spec) {
     const std::vector<Scene> chain = load_chain(spec.scenes[s], {});
     const std::vector<std::string> names = chain_names(chain);
     all_names.insert(names.begin(), names.end());
-    ScenePointers sp{spec.scenes[s], spec.scene_names[s], {}};
+    ScenePointers sp{spec.scenes[s], spec.scene_names[s], {}, {}};
     std::map<std::string, std::string> set_by;  // "scene:pointer" -> parameter
     for (std::size_t k = 0; k < spec.parameters.size(); ++k) {
       for (const std::string& pointer : parameter_pointers(spec.parameters[k])) {
@@ -110,6 +122,15 @@ std::vector<ScenePointers> plan_scenes(const CalibrationSpec& spec) {
         set_by[key] = spec.parameters[k].name;
         sp.pointers.emplace_back(k, pointer);
       }
+    }
+    for (const auto& [pointer, value] : spec.fixed) {
+      const std::string prefix = prefix_of(pointer);
+      if (!prefix.empty() && std::find(names.begin(), names.end(), prefix) == names.end()) continue;
+      const std::string key = (prefix.empty() ? names.front() : prefix) + ":" + parse_chain_override(pointer + "=0").pointer;
+      if (set_by.count(key)) {
+        throw SceneError(spec.file, "/fixed", "values no parameter sets", json_quote(key) + " set by " + set_by[key] + " too");
+      }
+      sp.fixed.emplace_back(pointer, value);
     }
     // The chain takes the parameters at both ends of their ranges (SceneError naming the scene and the path).
     for (double u : {0.0, 1.0}) load_chain(sp.file, overrides_at(spec, sp, u));

@@ -19,6 +19,7 @@ namespace debrisbox {
 struct ScenePointers {
   std::string file, name;
   std::vector<std::pair<std::size_t, std::string>> pointers;
+  std::vector<std::pair<std::string, std::string>> fixed;  // the spec's fixed values its chain takes
 };
 
 // Every scene of the spec with the pointers its chain takes. SceneError (exit 2) when a scene's chain does not

@@ -214,7 +214,8 @@ CalibrationSpec load_calibration_spec(const std::string& file) {
     throw SceneError(file, "", "a readable calibration spec", e.what());
   }
   JsonReader root(root_json, file, "");
-  root.expect_object({"name", "description", "scenes", "parameters", "targets", "seeds", "search"}, "a calibration spec");
+  root.expect_object({"name", "description", "scenes", "parameters", "fixed", "targets", "seeds", "search"},
+                     "a calibration spec");
   CalibrationSpec s;
   s.file = file;
   s.name = root.string_or("name", fs::path(file).stem().string(), true);
@@ -226,6 +227,14 @@ CalibrationSpec load_calibration_spec(const std::string& file) {
     s.scene_names.push_back(scene_file_name(s.scenes.back()));
   }
   for (const JsonReader& p : root.array("parameters", 1, "the parameters searched")) s.parameters.push_back(read_parameter(p));
+  if (root.has("fixed")) {
+    const JsonReader fixed = root.child("fixed");
+    if (!fixed.value().is_object()) throw SceneError(file, "/fixed", "an object {\"[SCENE:]/pointer\": value, ...}", fixed.value().dump());
+    for (const auto& [pointer, value] : fixed.value().items()) {
+      check_pointer(pointer, file, fixed.key_path(pointer));
+      s.fixed.emplace_back(pointer, value.dump());
+    }
+  }
   for (const JsonReader& t : root.array("targets", 1, "the targets")) s.targets.push_back(read_target(t, s));
   check_unique_names(s.parameters, file, "parameters");
   check_unique_names(s.targets, file, "targets");

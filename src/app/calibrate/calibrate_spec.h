@@ -12,6 +12,7 @@
 //      {"name": "speed", "path": "final.mean_speed_m_per_s", "below": 0.5},
 //      {"name": "slope", "path": "analysis.x", "sign": "negative"},
 //      {"name": "a", "path": "...", "less_than": "b"}],
+//    "fixed": {"debris_flow:/damping/form": "mass_proportional"},   // set at every point
 //    "seeds": 2,
 //    "search": {"start": 8, "rounds": 3, "per_round": 6, "seed": 1}}
 //
@@ -73,6 +74,9 @@ struct CalibrationSpec {
   std::vector<std::string> scenes;  // scene files, resolved from the spec's folder
   std::vector<std::string> scene_names;  // their file names without .json
   std::vector<CalibrationParameter> parameters;
+  // Values set at every point ("fixed": {"[SCENE:]/pointer": value}), as (pointer, JSON value text): what the
+  // parameters need beside them (a damping block's form, say).
+  std::vector<std::pair<std::string, std::string>> fixed;
   std::vector<CalibrationTarget> targets;
   int seeds = 1;
   int start = 8;       // points of the space-filling start
