@@ -39,7 +39,8 @@ TEST(CalibrateSpec, AGoodSpecIsReadWithItsDefaults) {
   write_text(dir / "s.json", spec_with(kRange + "," + log + "," + choice,
                                        kTarget + R"(, {"name": "w", "path": "x.y", "value": 3, "tolerance": 0.5},
                                                  {"name": "n", "path": "x.z", "sign": "negative"},
-                                                 {"name": "l", "path": "x.q", "less_than": "w"})"));
+                                                 {"name": "l", "path": "x.q", "less_than": "w"})",
+                                       R"(, "fixed": {"drop:/damping/form": "mass_proportional"})"));
   const CalibrationSpec s = load_calibration_spec((dir / "s.json").string());
   EXPECT_EQ(s.scene_names, (std::vector<std::string>{"drop"}));
   ASSERT_EQ(s.parameters.size(), 3u);
@@ -58,6 +59,9 @@ TEST(CalibrateSpec, AGoodSpecIsReadWithItsDefaults) {
   EXPECT_EQ(s.targets[2].kind, TargetKind::below);
   EXPECT_EQ(s.targets[2].scale, 1.0);
   EXPECT_EQ(s.targets[3].other, "w");
+  ASSERT_EQ(s.fixed.size(), 1u);
+  EXPECT_EQ(s.fixed[0].first, "drop:/damping/form");
+  EXPECT_EQ(s.fixed[0].second, "\"mass_proportional\"");
   EXPECT_EQ(s.seeds, 1);
   EXPECT_EQ(s.start, 8);
   EXPECT_EQ(s.rounds, 3);
@@ -89,6 +93,8 @@ TEST(CalibrateSpec, AMalformedSpecIsRefusedNamingItsPath) {
       {spec_with(kRange, R"({"name": "v", "path": "a", "less_than": "v"})"), "/targets/0/less_than", "the name of another target"},
       {spec_with(kRange, R"({"name": "v", "path": "a", "value": 1, "scale": 0})"), "/targets/0/scale", "a number > 0"},
       {spec_with(kRange, kTarget, R"(, "search": {"start": 1})"), "/search/start", "an integer"},
+      {spec_with(kRange, kTarget, R"(, "fixed": {"damping": 1})"), "/fixed/damping", "[SCENE:]/json/pointer"},
+      {spec_with(kRange, kTarget, R"(, "fixed": [1])"), "/fixed", "an object"},
   };
   for (const auto& c : cases) {
     write_text(dir / "bad.json", c.spec);
