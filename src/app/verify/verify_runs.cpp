@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "app/sweep/sweep_command.h"
+#include "app/sweep/sweep_table.h"
 #include "common/format.h"
 #include "io/atomic_file.h"
 #include "io/csv_table.h"
@@ -14,13 +15,6 @@ namespace debrisbox {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::size_t column(const std::vector<std::string>& header, const std::string& name, const fs::path& file) {
-  for (std::size_t k = 0; k < header.size(); ++k) {
-    if (header[k] == name) return k;
-  }
-  throw std::runtime_error(file.string() + ": no column " + name);
-}
 
 // One group: a sweep into dir/<scene>/<group> with `sets` (and `seeds` per point), then its rows.
 struct Group {
@@ -87,24 +81,12 @@ std::string perturbation_values(double displacement, int count) {
 }
 
 std::vector<RunRecord> read_sweep_rows(const fs::path& sweep_csv) {
-  std::istringstream in(read_file(sweep_csv));
-  std::vector<std::string> header;
-  std::size_t run = 0, status = 0, message = 0;
   std::vector<RunRecord> rows;
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#') continue;
-    const std::vector<std::string> cells = split_csv_line(line);
-    if (header.empty()) {
-      header = cells;
-      run = column(header, "run", sweep_csv);
-      status = column(header, "exit_status", sweep_csv);
-      message = column(header, "message", sweep_csv);
-      continue;
-    }
+  for (const SweepRowRead& row : read_sweep_csv(sweep_csv).rows) {
     RunRecord r;
-    r.folder = run < cells.size() ? cells[run] : std::string();
-    if (status < cells.size() && !cells[status].empty()) r.status = std::atoi(cells[status].c_str());
-    if (message < cells.size()) r.message = cells[message];
+    r.folder = row.run;
+    r.status = row.status;
+    r.message = row.message;
     rows.push_back(std::move(r));
   }
   return rows;
