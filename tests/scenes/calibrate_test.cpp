@@ -144,5 +144,22 @@ TEST(Calibrate, BadSpecsAreRefusedBeforeAnyRun) {
   EXPECT_EQ(run_cli(dir, "calibrate none.json -q").status, 2);
 }
 
+TEST(Calibrate, ATargetNoRunWritesStopsTheCampaignAfterItsFirstRound) {
+  ScratchDir dir("calibrate-missing");
+  const std::string spec = R"({"name": "bad", "scenes": [")" + source_path("scenes/demos/restitution_ladder.json") + R"("],
+    "parameters": [{"name": "e", "set": ["/contact/particle_wall/restitution"], "range": [0.2, 0.9]}],
+    "targets": [{"name": "ratio", "path": "lesson.measured.disk.5.ratio", "value": 0.25, "tolerance": 0.003}],
+    "search": {"start": 2, "rounds": 3}})";
+  spit(dir / "bad.json", spec);
+  const auto r = run_cli(dir, "calibrate bad.json -o cal -q");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("bad.json: /targets/0/path: expected a number the summary.json of restitution_ladder's runs has, "
+                       "found \"lesson.measured.disk.5.ratio\" in none of the 2 runs of the first round (lesson.measured has "),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("disks"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "cal/round-1")) << "no round after the first";
+}
+
 }  // namespace
 }  // namespace debrisbox

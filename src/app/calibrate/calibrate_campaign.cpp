@@ -5,6 +5,7 @@
 #include <limits>
 #include <map>
 #include <set>
+#include <sstream>
 
 #include "app/chain/chain_overrides.h"
 #include "app/chain/scene_plan.h"
@@ -47,8 +48,7 @@ std::vector<Override> overrides_at(const CalibrationSpec& spec, const ScenePoint
   return out;
 }
 
-void check_each_pointer_used(const CalibrationSpec& spec, const std::vector<ScenePointers>& scenes,
-                             const std::set<std::string>& all_names) {
+void check_each_pointer_used(const CalibrationSpec& spec, const std::set<std::string>& all_names) {
   for (std::size_t k = 0; k < spec.parameters.size(); ++k) {
     for (const std::string& pointer : parameter_pointers(spec.parameters[k])) {
       const std::string prefix = prefix_of(pointer);
@@ -65,7 +65,6 @@ void check_each_pointer_used(const CalibrationSpec& spec, const std::vector<Scen
       throw SceneError(spec.file, "/fixed", "pointers whose SCENE: is a scene of the chains run", json_quote(pointer));
     }
   }
-  (void)scenes;
 }
 
 }  // namespace
@@ -136,7 +135,7 @@ std::vector<ScenePointers> plan_scenes(const CalibrationSpec& spec) {
     for (double u : {0.0, 1.0}) load_chain(sp.file, overrides_at(spec, sp, u));
     out.push_back(std::move(sp));
   }
-  check_each_pointer_used(spec, out, all_names);
+  check_each_pointer_used(spec, all_names);
   return out;
 }
 
@@ -223,6 +222,59 @@ std::vector<CampaignPoint> run_round(const CalibrationSpec& spec, const std::vec
     out.push_back(std::move(c));
   }
   return out;
+}
+
+namespace {
+
+// Where `dotted_path` leaves `summary`: "analysis.deposit has behind_plain, central_length_m, ..." (at most 12 keys).
+std::string where_path_ends(const nlohmann::json& summary, const std::string& dotted_path) {
+  const nlohmann::json* at = &summary;
+  std::string reached = "the summary";
+  std::istringstream keys(dotted_path);
+  for (std::string key; std::getline(keys, key, '.');) {
+    if (!at->is_object() || !at->contains(key)) break;
+    at = &(*at)[key];
+    reached = reached == "the summary" ? key : reached + "." + key;
+  }
+  if (!at->is_object()) return reached + " is not an object";
+  std::string list;
+  std::size_t n = 0;
+  for (auto it = at->begin(); it != at->end() && n < 12; ++it, ++n) list += (n ? ", " : "") + it.key();
+  return reached + " has " + (list.empty() ? std::string("nothing") : list) + (at->size() > 12 ? ", ..." : "");
+}
+
+}  // namespace
+
+void check_targets_found(const CalibrationSpec& spec, const fs::path& round_dir) {
+  for (std::size_t s = 0; s < spec.scenes.size(); ++s) {
+    const fs::path dir = round_dir / spec.scene_names[s];
+    SweepCsvRead table;
+    try {
+      table = read_sweep_csv(dir / "sweep.csv");
+    } catch (const std::exception&) {
+      continue;
+    }
+    std::vector<nlohmann::json> summaries;
+    for (const SweepRowRead& row : table.rows) {
+      if (!row.done()) continue;
+      try {
+        summaries.push_back(nlohmann::json::parse(read_file(dir / row.run / "summary.json")));
+      } catch (const std::exception&) {
+      }
+    }
+    if (summaries.empty()) continue;
+    for (std::size_t t = 0; t < spec.targets.size(); ++t) {
+      const CalibrationTarget& target = spec.targets[t];
+      if (target.scene != spec.scene_names[s]) continue;
+      const bool found = std::any_of(summaries.begin(), summaries.end(),
+                                     [&](const nlohmann::json& j) { return !std::isnan(summary_number(j, target.path)); });
+      if (found) continue;
+      throw SceneError(spec.file, "/targets/" + std::to_string(t) + "/path",
+                       "a number the summary.json of " + target.scene + "'s runs has",
+                       json_quote(target.path) + " in none of the " + std::to_string(summaries.size()) +
+                           " runs of the first round (" + where_path_ends(summaries.front(), target.path) + ")");
+    }
+  }
 }
 
 const CampaignPoint* best_point(const std::vector<CampaignPoint>& points) {

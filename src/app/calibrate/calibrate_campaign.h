@@ -58,6 +58,11 @@ std::vector<CampaignPoint> run_round(const CalibrationSpec& spec, const std::vec
                                      const std::vector<UnitPoint>& points, const RoundSettings& settings,
                                      int& stop_signal, bool& refused);
 
+// After the first round: SceneError (exit 2) naming a target whose quantity no finished run of its scene had in
+// its summary.json (a misspelt path, an analysis its scene does not run), with what the summary has where the
+// path leaves it. Nothing when each target was found in some run, or no run of its scene finished.
+void check_targets_found(const CalibrationSpec& spec, const std::filesystem::path& round_dir);
+
 // The best point: most targets met, then least loss (a point without a loss last); null for none.
 const CampaignPoint* best_point(const std::vector<CampaignPoint>& points);
 

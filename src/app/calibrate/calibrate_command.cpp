@@ -97,6 +97,14 @@ int run_rounds(Campaign& c, const CalibrateOptions& o, std::chrono::steady_clock
     std::vector<CampaignPoint> done = run_round(c.spec, c.scenes, round, points, settings, stop_signal, refused);
     if (refused) return -1;
     if (stop_signal) return stop_signal;
+    if (round == 0) {
+      try {
+        check_targets_found(c.spec, c.dir / "round-0");
+      } catch (const SceneError& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return -1;
+      }
+    }
     for (CampaignPoint& p : done) {
       c.summary.failed_runs += p.failed_runs;
       c.points.push_back(std::move(p));

@@ -12,8 +12,9 @@
 //
 // Exit status: 0 when the campaign ran to its end (runs that failed are points that meet no target, and say so in
 // points.csv); 2 when refused before any run (a bad spec, a pointer or value no scene of the chains takes, a
-// folder holding another campaign without --resume, or with --resume a campaign of another spec); 130 / 143 when
-// stopped by SIGINT / SIGTERM.
+// folder holding another campaign without --resume, or with --resume a campaign of another spec), or after the
+// first round when a target's quantity is in no finished run's summary.json; 130 / 143 when stopped by SIGINT /
+// SIGTERM.
 #pragma once
 
 #include <optional>
