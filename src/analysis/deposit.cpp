@@ -64,4 +64,28 @@ Deposit measure_deposit(const ParticleState& state, const Bed& bed, Vec2d d, con
   return out;
 }
 
+RestingMass measure_resting_mass(const ParticleState& state, const Bed& bed, Vec2d d, double rest_speed,
+                                 std::optional<double> plain_start) {
+  const std::vector<std::uint8_t> isolated = isolated_mask(state, bed);
+  std::vector<std::uint8_t> exclude(state.size(), 1);  // all but the resting bulk
+  int mobile = 0, resting = 0;
+  for (std::size_t i = 0; i < state.size(); ++i) {
+    if (!state.mobile(i)) continue;
+    ++mobile;
+    const double s = state.x[i] * d.x + state.y[i] * d.y;
+    const bool on_plain = !plain_start || s >= *plain_start;
+    if (!on_plain || !(std::hypot(state.vx[i], state.vy[i]) < rest_speed)) continue;
+    ++resting;
+    exclude[i] = isolated[i];
+  }
+  RestingMass out;
+  if (mobile == 0) return out;
+  out.fraction = static_cast<double>(resting) / mobile;
+  const Deposit bulk = measure_deposit(state, bed, d, exclude, plain_start);
+  out.length = bulk.length;
+  out.max_thickness = bulk.max_thickness;
+  out.count = bulk.count;
+  return out;
+}
+
 }  // namespace debrisbox

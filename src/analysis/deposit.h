@@ -44,4 +44,22 @@ Deposit measure_deposit(const ParticleState& state, const Bed& bed, Vec2d d,
 Deposit measure_deposit(const ParticleState& state, const Bed& bed, Vec2d d,
                         const std::vector<std::uint8_t>& exclude, std::optional<double> plain_start = std::nullopt);
 
+// The deposit as the paper measures it (§5: "the deposited particles formed a mass that was 86.8 m long and of
+// 10.7 m thick", at rest by 18 s, Fig. 24): the disks at rest on the plain, and how much of the assembly they are.
+//  - fraction: of all mobile disks, those whose centre is on the plain (every position without a plain) and whose
+//    speed is below `rest_speed`, isolated ones included: 1 when all of the mass has come to rest on the plain, as
+//    the paper's had, however its shape;
+//  - length, max_thickness, count: measured as measure_deposit does, over those of them that are not isolated.
+// Beside measure_deposit's bulk, which takes every disk on the plain whether it still moves or not, this says
+// whether the mass the paper describes exists at all: a flow still moving has a bulk but little at rest.
+struct RestingMass {
+  double fraction = 0.0;       // of the mobile disks
+  double length = 0.0;         // m
+  double max_thickness = 0.0;  // m
+  int count = 0;
+};
+
+RestingMass measure_resting_mass(const ParticleState& state, const Bed& bed, Vec2d d, double rest_speed,
+                                 std::optional<double> plain_start = std::nullopt);
+
 }  // namespace debrisbox

@@ -99,8 +99,10 @@ bool FlowAnalyses::due(const std::vector<double>& times, std::size_t next, doubl
 
 namespace {
 
-// The deposit as the summary reports it: at `time`, settled (head slower than deposit_velocity) or not.
-nlohmann::json deposit_json(const Deposit& dep, double time, bool settled) {
+// The deposit as the summary reports it: at `time`, settled (head slower than deposit_velocity) or not; beside the
+// bulk on the plain, the mass at rest on it (the paper's deposit, analysis/deposit.h), at rest meaning slower than
+// deposit_velocity too.
+nlohmann::json deposit_json(const Deposit& dep, const RestingMass& rest, double rest_speed, double time, bool settled) {
   return {{"time", time},
           {"length_m", dep.length},
           {"central_length_m", dep.central_length},
@@ -108,11 +110,23 @@ nlohmann::json deposit_json(const Deposit& dep, double time, bool settled) {
           {"count", dep.count},
           {"behind_plain", dep.behind},
           {"settled", settled},
+          {"at_rest", {{"fraction", rest.fraction},
+                       {"length_m", rest.length},
+                       {"max_thickness_m", rest.max_thickness},
+                       {"count", rest.count},
+                       {"rest_speed_m_per_s", rest_speed}}},
           {"paper_length_m", kPaperDepositLength},
           {"paper_max_thickness_m", kPaperDepositThickness}};
 }
 
 }  // namespace
+
+nlohmann::json FlowAnalyses::deposit_at(const ParticleState& s, double t, bool settled) const {
+  const Vec2d d = settings_.flow_direction;
+  const double rest = settings_.deposit_velocity;
+  return deposit_json(measure_deposit(s, bed_, d, settings_.plain_start),
+                      measure_resting_mass(s, bed_, d, rest, settings_.plain_start), rest, t, settled);
+}
 
 void FlowAnalyses::on_row(const Simulation& sim) {
   const ParticleState& s = sim.state();
@@ -162,7 +176,7 @@ void FlowAnalyses::on_row(const Simulation& sim) {
     ++next_field_;
   }
   if (deposit_.is_null() && t > sim.time_origin() + 0.5 && std::abs(deposit_velocity) < settings_.deposit_velocity) {
-    deposit_ = deposit_json(measure_deposit(s, bed_, d, settings_.plain_start), t, true);
+    deposit_ = deposit_at(s, t, true);
   }
 }
 
@@ -267,7 +281,7 @@ void FlowAnalyses::summarise(const Simulation& sim, nlohmann::json& summary, nlo
   if (!deposit_.is_null()) {
     a["deposit"] = deposit_;
   } else if (settings_.plain_start) {
-    a["deposit"] = deposit_json(measure_deposit(sim.state(), bed_, d, settings_.plain_start), sim.time(), false);
+    a["deposit"] = deposit_at(sim.state(), sim.time(), false);
   }
 }
 

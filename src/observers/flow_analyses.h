@@ -43,6 +43,8 @@ class FlowAnalyses : public Observer {
   void record_field(const Simulation& sim);
 
   void write_segregation(const Simulation& sim) const;
+  // The deposit's summary entry for the state `s` at `t` (analysis/deposit.h): the bulk and the mass at rest.
+  nlohmann::json deposit_at(const ParticleState& s, double t, bool settled) const;
 
   // Settings, fixed for the run.
   AnalysisSettings settings_;

@@ -320,6 +320,13 @@ void print_result(const RunRequest& req, const Simulation& sim, const RunResult&
                 d["central_length_m"].get<double>(), d["max_thickness_m"].get<double>(), d["count"].get<int>(),
                 d["behind_plain"].get<int>(), d["paper_length_m"].get<double>(), d["paper_max_thickness_m"].get<double>(),
                 d["settled"].get<bool>() ? "" : "; the head is still moving");
+    if (d.contains("at_rest")) {
+      const nlohmann::json& r = d["at_rest"];
+      std::printf("at rest on the plain (slower than %s m/s): %.0f %% of the disks, %.1f m long, %.1f m thick (the "
+                  "paper's deposit: all of them)\n",
+                  format_double(r["rest_speed_m_per_s"].get<double>()).c_str(), 100.0 * r["fraction"].get<double>(),
+                  r["length_m"].get<double>(), r["max_thickness_m"].get<double>());
+    }
   }
   const nlohmann::json walls = summary.contains("walls") ? summary.at("walls") : nlohmann::json::object();
   for (auto it = walls.begin(); it != walls.end(); ++it) {

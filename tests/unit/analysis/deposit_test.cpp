@@ -54,5 +54,28 @@ TEST(Deposit, CentralLengthIgnoresAFewGrainsAhead) {
   EXPECT_NEAR(dep.central_length, 19.0, 1e-12);  // centres 0.5 .. 19.5: the pair is under 2.5 % of the area
 }
 
+// The paper's deposit is the mass at rest on the plain. The 100-disk block (columns at x = 0.5 .. 19.5) on a
+// plain from s = 10: its half on the plain at rest but for its front two columns (10 disks still rolling), and
+// the half behind moving but for 10 disks (at rest, but not on the plain: not deposited). 40 of 100 disks are the
+// resting mass, from the column at 10.5 to the one at 17.5.
+TEST(Deposit, TheRestingMassIsTheDisksAtRestOnThePlain) {
+  ParticleState s = block();
+  int still_behind = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    s.vx[i] = 0.0;
+    if (s.x[i] > 18.0) s.vx[i] = 0.5;                       // the front, still rolling
+    if (s.x[i] < 10.0 && still_behind++ >= 10) s.vx[i] = 2.0;  // behind: all but 10 moving
+  }
+  const RestingMass rest = measure_resting_mass(s, plain(), {1, 0}, 0.1, 10.0);
+  EXPECT_DOUBLE_EQ(rest.fraction, 0.4);
+  EXPECT_EQ(rest.count, 40);
+  EXPECT_NEAR(rest.length, 8.0, 1e-12);  // s - r from 10 to s + r = 18
+  EXPECT_NEAR(rest.max_thickness, 5.0, 1e-12);
+  const RestingMass all = measure_resting_mass(s, plain(), {1, 0}, 10.0, 10.0);  // everything slower than 10 m/s
+  EXPECT_DOUBLE_EQ(all.fraction, 0.5);
+  EXPECT_EQ(all.count, 50);
+  EXPECT_EQ(measure_resting_mass(ParticleState{}, plain(), {1, 0}, 0.1).count, 0);
+}
+
 }  // namespace
 }  // namespace debrisbox
