@@ -5,7 +5,6 @@
 #include <limits>
 #include <map>
 #include <set>
-#include <sstream>
 
 #include "app/chain/chain_overrides.h"
 #include "app/chain/scene_plan.h"
@@ -33,12 +32,6 @@ std::vector<std::string> parameter_pointers(const CalibrationParameter& p) {
 }
 
 std::string prefix_of(const std::string& pointer) { return parse_chain_override(pointer + "=0").scene; }
-
-std::vector<std::string> chain_names(const std::vector<Scene>& chain) {
-  std::vector<std::string> names;
-  for (auto it = chain.rbegin(); it != chain.rend(); ++it) names.push_back(scene_file_name(it->file));
-  return names;
-}
 
 // The overrides of `scene` with every parameter at the unit coordinate `u` (the same for all).
 std::vector<Override> overrides_at(const CalibrationSpec& spec, const ScenePointers& scene, double u) {
@@ -228,19 +221,13 @@ namespace {
 
 // Where `dotted_path` leaves `summary`: "analysis.deposit has behind_plain, central_length_m, ..." (at most 12 keys).
 std::string where_path_ends(const nlohmann::json& summary, const std::string& dotted_path) {
-  const nlohmann::json* at = &summary;
-  std::string reached = "the summary";
-  std::istringstream keys(dotted_path);
-  for (std::string key; std::getline(keys, key, '.');) {
-    if (!at->is_object() || !at->contains(key)) break;
-    at = &(*at)[key];
-    reached = reached == "the summary" ? key : reached + "." + key;
-  }
-  if (!at->is_object()) return reached + " is not an object";
+  const PathReach r = follow_path(summary, dotted_path);
+  const std::string reached = r.reached.empty() ? "the summary" : r.reached;
+  if (!r.value->is_object()) return reached + " is not an object";
   std::string list;
   std::size_t n = 0;
-  for (auto it = at->begin(); it != at->end() && n < 12; ++it, ++n) list += (n ? ", " : "") + it.key();
-  return reached + " has " + (list.empty() ? std::string("nothing") : list) + (at->size() > 12 ? ", ..." : "");
+  for (auto it = r.value->begin(); it != r.value->end() && n < 12; ++it, ++n) list += (n ? ", " : "") + it.key();
+  return reached + " has " + (list.empty() ? std::string("nothing") : list) + (r.value->size() > 12 ? ", ..." : "");
 }
 
 }  // namespace

@@ -111,10 +111,9 @@ int run_rounds(Campaign& c, const CalibrateOptions& o, std::chrono::steady_clock
     }
     c.summary.runs += runs_per_round(c, points.size());
     c.summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    c.summary.complete = round == c.spec.rounds;
     write_tables(c);
   }
-  c.summary.complete = true;
-  write_tables(c);
   return 0;
 }
 
@@ -161,7 +160,7 @@ int calibrate_command(const CalibrateOptions& options) {
   const int stopped = run_rounds(c, options, start);
   if (stopped < 0) return kExitBadInput;
   if (stopped > 0) {
-    write_tables(c);
+    write_tables(c);  // also when no round had ended yet
     if (!options.quiet) std::fprintf(stderr, "calibrate %s: stopped; continue with the same command and --resume\n", c.spec.name.c_str());
     return 128 + stopped;
   }

@@ -11,22 +11,33 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }
 
-double summary_number(const nlohmann::json& summary, const std::string& dotted_path) {
-  const nlohmann::json* at = &summary;
+PathReach follow_path(const nlohmann::json& summary, const std::string& dotted_path) {
+  PathReach r{&summary, "", true};
   std::istringstream keys(dotted_path);
   for (std::string key; std::getline(keys, key, '.');) {
-    if (at->is_array()) {  // a key of digits indexes an array
+    const nlohmann::json* next = nullptr;
+    if (r.value->is_array()) {  // a key of digits indexes an array
       char* end = nullptr;
       const unsigned long k = std::strtoul(key.c_str(), &end, 10);
-      if (key.empty() || *end != '\0' || k >= at->size()) return kNaN;
-      at = &(*at)[k];
-      continue;
+      if (!key.empty() && *end == '\0' && k < r.value->size()) next = &(*r.value)[k];
+    } else if (r.value->is_object() && r.value->contains(key)) {
+      next = &(*r.value)[key];
     }
-    if (!at->is_object() || !at->contains(key)) return kNaN;
-    at = &(*at)[key];
+    if (!next) {
+      r.complete = false;
+      return r;
+    }
+    r.value = next;
+    r.reached += (r.reached.empty() ? "" : ".") + key;
   }
-  if (at->is_boolean()) return at->get<bool>() ? 1.0 : 0.0;
-  if (at->is_number()) return at->get<double>();
+  return r;
+}
+
+double summary_number(const nlohmann::json& summary, const std::string& dotted_path) {
+  const PathReach r = follow_path(summary, dotted_path);
+  if (!r.complete) return kNaN;
+  if (r.value->is_boolean()) return r.value->get<bool>() ? 1.0 : 0.0;
+  if (r.value->is_number()) return r.value->get<double>();
   return kNaN;
 }
 

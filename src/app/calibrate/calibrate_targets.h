@@ -31,6 +31,15 @@ struct TargetResult {
 // lesson.measured.disks.5.ratio; a boolean reads as 0 or 1); NaN when there is none.
 double summary_number(const nlohmann::json& summary, const std::string& dotted_path);
 
+// How far `dotted_path` (as summary_number reads it) reaches into `summary`: the deepest value on it, the keys that
+// reached it joined by '.' (empty for the summary itself), and whether the whole path did.
+struct PathReach {
+  const nlohmann::json* value = nullptr;
+  std::string reached;
+  bool complete = false;
+};
+PathReach follow_path(const nlohmann::json& summary, const std::string& dotted_path);
+
 // Mean and spread of `values` (NaN ones left out: runs that failed or lack the quantity, which then make the point
 // miss the target).
 TargetResult seed_statistics(const std::vector<double>& values);

@@ -60,6 +60,12 @@ std::vector<Scene> load_chain(const std::string& file, const std::vector<Overrid
   return {reversed.rbegin(), reversed.rend()};
 }
 
+std::vector<std::string> chain_names(const std::vector<Scene>& chain) {
+  std::vector<std::string> names;
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it) names.push_back(scene_file_name(it->file));
+  return names;
+}
+
 std::vector<std::string> chain_hashes(const std::vector<Scene>& chain) {
   std::vector<std::string> hashes;
   std::string previous;

@@ -33,6 +33,9 @@ struct ScenePlan {
 // prerequisite's end, or an override naming no scene (or two) of the chain.
 std::vector<Scene> load_chain(const std::string& file, const std::vector<Override>& overrides);
 
+// The names --set prefixes match (app/chain/chain_overrides.h, scene_file_name), the scene asked for first.
+std::vector<std::string> chain_names(const std::vector<Scene>& chain);
+
 // Per scene of a chain (root first): hex16 of the program version, its identity content and its prerequisite's
 // hash. The cache key: changing any scene of the chain, by its file or by an override, changes it.
 std::vector<std::string> chain_hashes(const std::vector<Scene>& chain);

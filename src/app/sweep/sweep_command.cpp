@@ -62,13 +62,6 @@ std::vector<Scene> preflight_chain(const std::string& file, const std::vector<Sw
   }
 }
 
-// The names the prefixes match, the scene asked for first.
-std::vector<std::string> chain_names(const std::vector<Scene>& chain) {
-  std::vector<std::string> names;
-  for (auto it = chain.rbegin(); it != chain.rend(); ++it) names.push_back(scene_file_name(it->file));
-  return names;
-}
-
 void check_counts(const SweepOptions& o, const Scene& root) {
   if (o.seeds < 1) throw SceneError("", "--seeds", "a number of runs per grid point >= 1", std::to_string(o.seeds));
   if (o.jobs && *o.jobs < 1) throw SceneError("", "--jobs", "a number of runs at once >= 1", std::to_string(*o.jobs));
